@@ -1,0 +1,54 @@
+#pragma once
+// The constitutive seam: every material the SPH solver can carry sits behind this interface.
+// Stresses and strains are tension-positive, 3x3 (plane strain keeps the out-of-plane components).
+#include <memory>
+#include <span>
+#include <string>
+
+#include <Eigen/Dense>
+
+namespace mesosph::material {
+
+using Mat3 = Eigen::Matrix3d;
+
+// What a stress update needs from the kinematics of one step, for all particles of the material.
+struct StressUpdateInput {
+  std::span<const Mat3> strain_increment;  // symmetric, in the frame the material lives in
+  std::span<const double> density;         // current density (equations of state)
+};
+
+class Material {
+ public:
+  virtual ~Material() = default;
+  virtual std::string name() const = 0;
+
+  // Reference (initial) density, kg/m^3.
+  virtual double reference_density() const = 0;
+
+  // Advances the stress of every particle of this material by one step.
+  virtual void update_stress(const StressUpdateInput& in, std::span<Mat3> stress) = 0;
+
+  // Sets each particle's state to carry `stress` (e.g. geostatic), before the first step.
+  virtual void initialise(std::span<const Mat3> stress) { (void)stress; }
+
+  // Fastest wave speed at the given state (m/s), for the CFL time step.
+  virtual double wave_speed(double density) const = 0;
+
+  // Whether the stress follows from the density alone (a fluid): no stress rate is integrated.
+  virtual bool is_fluid() const { return false; }
+
+  // Density a dummy wall particle takes when it carries `stress` (fluids: inverse equation of
+  // state; solids: the reference density).
+  virtual double wall_density(const Mat3& stress) const {
+    (void)stress;
+    return reference_density();
+  }
+
+  // Stress a fluid at `density` carries (only meaningful when is_fluid()).
+  virtual Mat3 stress_from_density(double density) const {
+    (void)density;
+    return Mat3::Zero();
+  }
+};
+
+}  // namespace mesosph::material

@@ -1,0 +1,208 @@
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "solver/scenario/case_config.hpp"
+#include "solver/scenario/validated_table.hpp"
+
+namespace mesosph::scenario {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+const std::vector<std::string> kSections = {"case", "geometry", "floor", "material", "sph",
+                                            "initial_stress", "settling", "output"};
+
+const toml::table* section(const toml::table& root, const std::string& file,
+                           const std::string& name) {
+  const toml::node* n = root.get(name);
+  if (!n) return nullptr;
+  if (!n->is_table()) throw CaseError(file, name, "must be a table ([" + name + "])");
+  return n->as_table();
+}
+
+void apply_override(toml::table& root, const std::string& file, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  const auto dot = assignment.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq)
+    throw CaseError(file, assignment, "--set takes section.key=value");
+  const std::string sec = assignment.substr(0, dot);
+  const std::string key = assignment.substr(dot + 1, eq - dot - 1);
+  const std::string value = assignment.substr(eq + 1);
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    // A bare word is taken as a string: --set material.model=drucker_prager
+    parsed = toml::table{{"v", value}};
+  }
+  if (!root.contains(sec)) root.insert(sec, toml::table{});
+  toml::table* t = root.get(sec)->as_table();
+  if (!t) throw CaseError(file, sec, "must be a table ([" + sec + "])");
+  t->insert_or_assign(key, *parsed.get("v"));
+}
+
+CaseConfig read(const toml::table& root, const std::string& file) {
+  for (const auto& [k, v] : root) {
+    const std::string key(k.str());
+    bool known = false;
+    for (const auto& s : kSections) known = known || s == key;
+    if (!known) throw CaseError(file, key, "unknown section or top-level key");
+  }
+  CaseConfig c;
+  c.file = file;
+  {
+    ValidatedTable t(file, "case", section(root, file, "case"));
+    c.name = t.text("name", std::filesystem::path(file).stem().string());
+    const auto kind = t.choice("kind", "column", {"column", "dam_break", "block"});
+    c.kind = kind == "dam_break" ? CaseKind::dam_break
+             : kind == "block"   ? CaseKind::block
+                                 : CaseKind::column;
+    c.dimension = t.integer("dimension", 2, 2, 3);
+    c.end_time = t.number("end_time", std::nullopt, 0.0, 1e4, true);
+    c.gravity = t.number("gravity", 9.81, 0.0, 1e3);
+    t.reject_unknown_keys();
+  }
+  {
+    ValidatedTable t(file, "geometry", section(root, file, "geometry"));
+    auto& g = c.geometry;
+    g.column_length = t.number("column_length", std::nullopt, 0.0, 1e3, true);
+    g.column_height = t.number("column_height", std::nullopt, 0.0, 1e3, true);
+    g.column_width = t.number("column_width", c.dimension == 3 ? std::optional<double>()
+                                                               : std::optional<double>(0.05),
+                              0.0, 1e3, true);
+    g.column_offset = t.number("column_offset", 0.0, 0.0, 1e3);
+    g.tank_length = t.number("tank_length", std::nullopt, 0.0, 1e4, true);
+    g.tank_height = t.number("tank_height", 2.0 * g.column_height, 0.0, 1e4, true);
+    g.back_wall = t.boolean("back_wall", true);
+    g.right_wall = t.boolean("right_wall", false);
+    const auto gate = t.choice("gate", "lift", {"none", "lift", "remove"});
+    g.gate = gate == "none" ? GateMode::none : gate == "remove" ? GateMode::remove : GateMode::lift;
+    g.gate_speed = t.number("gate_speed", 1.0, 0.0, 1e3, true);
+    t.reject_unknown_keys();
+    if (g.column_offset + g.column_length > g.tank_length)
+      throw CaseError(file, "geometry.tank_length",
+                      "the column (offset + length = " +
+                          std::to_string(g.column_offset + g.column_length) +
+                          " m) does not fit on the floor");
+    if (g.column_height > g.tank_height)
+      throw CaseError(file, "geometry.tank_height", "lower than the column height");
+  }
+  {
+    ValidatedTable t(file, "floor", section(root, file, "floor"));
+    const auto condition = t.choice("condition", "coulomb", {"coulomb", "no_slip", "free_slip"});
+    c.floor.condition = condition == "no_slip"     ? FloorCondition::no_slip
+                        : condition == "free_slip" ? FloorCondition::free_slip
+                                                   : FloorCondition::coulomb;
+    c.floor.friction = t.number("friction", 0.3, 0.0, 10.0);
+    if (c.floor.condition != FloorCondition::coulomb && t.has("friction"))
+      throw CaseError(file, "floor.friction", "applies to condition = \"coulomb\" only");
+    c.floor.incline_deg = t.number("incline_deg", 0.0, -89.0, 89.0);
+    t.reject_unknown_keys();
+  }
+  {
+    ValidatedTable t(file, "material", section(root, file, "material"));
+    if (!t.present()) throw CaseError(file, "material", "missing section [material]");
+    const auto model = t.choice("model", std::nullopt, {"tait_fluid", "linear_elastic", "drucker_prager"});
+    auto& m = c.material;
+    m.model = model == "tait_fluid"       ? MaterialModel::tait_fluid
+              : model == "linear_elastic" ? MaterialModel::linear_elastic
+                                          : MaterialModel::drucker_prager;
+    const double density = t.number("density", std::nullopt, 1.0, 1e5);
+    if (m.model == MaterialModel::tait_fluid) {
+      m.fluid.density = density;
+      m.fluid.sound_speed = t.number("sound_speed", std::nullopt, 0.0, 1e5, true);
+      m.fluid.gamma = t.number("gamma", 7.0, 1.0, 20.0);
+    } else {
+      m.solid.elastic.density = density;
+      m.solid.elastic.young_modulus = t.number("young_modulus", std::nullopt, 0.0, 1e13, true);
+      m.solid.elastic.poisson_ratio = t.number("poisson_ratio", std::nullopt, 0.0, 0.49);
+      if (m.model == MaterialModel::drucker_prager) {
+        m.solid.friction_angle_deg = t.number("friction_angle_deg", std::nullopt, 0.0, 60.0);
+        m.solid.dilatancy_angle_deg =
+            t.number("dilatancy_angle_deg", 0.0, 0.0, m.solid.friction_angle_deg);
+        m.solid.cohesion = t.number("cohesion", 0.0, 0.0, 1e9);
+      }
+    }
+    t.reject_unknown_keys();
+  }
+  {
+    ValidatedTable t(file, "sph", section(root, file, "sph"));
+    if (!t.present()) throw CaseError(file, "sph", "missing section [sph]");
+    auto& s = c.sph;
+    s.spacing = t.number("spacing", std::nullopt, 1e-6, 10.0);
+    s.h_over_spacing = t.number("h_over_spacing", 1.3, 1.0, 2.5);
+    s.cfl = t.number("cfl", 0.2, 0.0, 1.0, true);
+    s.viscosity_alpha = t.number("viscosity_alpha", 0.1, 0.0, 10.0);
+    s.viscosity_beta = t.number("viscosity_beta", 0.0, 0.0, 10.0);
+    s.viscosity_epsilon = t.number("viscosity_epsilon", 0.1, 0.0, 1.0, true);
+    const auto rate = t.choice("stress_rate", "green_naghdi", {"green_naghdi", "jaumann"});
+    s.stress_rate = rate == "jaumann" ? sph::StressRate::jaumann : sph::StressRate::green_naghdi;
+    t.reject_unknown_keys();
+    const double smallest = std::min(c.geometry.column_length, c.geometry.column_height);
+    if (s.spacing > smallest / 2.0)
+      throw CaseError(file, "sph.spacing",
+                      std::to_string(s.spacing) + " m leaves fewer than 2 particles across the column");
+    const double width = c.dimension == 3 ? c.geometry.column_width : smallest;
+    const double cells = (c.geometry.column_length / s.spacing) * (c.geometry.column_height / s.spacing) *
+                         (c.dimension == 3 ? width / s.spacing : 1.0);
+    if (cells > 5e7)
+      throw CaseError(file, "sph.spacing", "gives " + std::to_string(cells) +
+                                               " particles, more than the 5e7 allowed");
+  }
+  {
+    ValidatedTable t(file, "initial_stress", section(root, file, "initial_stress"));
+    c.initial_stress.lateral_ratio = t.number("lateral_ratio", -1.0, -1.0, 10.0);
+    if (t.has("lateral_ratio") && c.initial_stress.lateral_ratio < 0.0)
+      throw CaseError(file, "initial_stress.lateral_ratio", "must be >= 0");
+    t.reject_unknown_keys();
+  }
+  {
+    ValidatedTable t(file, "settling", section(root, file, "settling"));
+    c.settling.duration = t.number("duration", 0.0, 0.0, 1e4);
+    c.settling.damping = t.number("damping", -1.0, -1.0, 1e9);
+    if (t.has("damping") && c.settling.damping < 0.0)
+      throw CaseError(file, "settling.damping", "must be >= 0 (1/s)");
+    t.reject_unknown_keys();
+  }
+  {
+    ValidatedTable t(file, "output", section(root, file, "output"));
+    c.output.interval = t.number("interval", c.end_time / 100.0, 0.0, kInf, true);
+    c.output.particles = t.boolean("particles", true);
+    c.output.rest_kinetic_energy = t.number("rest_kinetic_energy", 1e-6, 0.0, 1.0, true);
+    t.reject_unknown_keys();
+  }
+  return c;
+}
+
+}  // namespace
+
+CaseConfig parse_case(const std::string& text, const std::string& file_name,
+                      const std::vector<std::string>& overrides) {
+  toml::table root;
+  try {
+    root = toml::parse(text, file_name);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream where;
+    where << "line " << e.source().begin.line << ", column " << e.source().begin.column;
+    throw CaseError(file_name, "", "not valid TOML at " + where.str() + ": " +
+                                       std::string(e.description()));
+  }
+  for (const auto& o : overrides) apply_override(root, file_name, o);
+  return read(root, file_name);
+}
+
+CaseConfig read_case_file(const std::filesystem::path& file,
+                          const std::vector<std::string>& overrides) {
+  const std::string name = file.string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw CaseError(name, "", "is a directory, not a case file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw CaseError(name, "", "cannot be opened (does it exist?)");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (text.str().empty()) throw CaseError(name, "", "is empty");
+  return parse_case(text.str(), name, overrides);
+}
+
+}  // namespace mesosph::scenario

@@ -1,0 +1,106 @@
+#include "solver/scenario/case_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "solver/sph/instability.hpp"
+
+namespace mesosph::scenario {
+
+double critical_settling_damping(const CaseConfig& config, double wave_speed) {
+  const double omega = std::numbers::pi * wave_speed / (2.0 * config.geometry.column_height);
+  return 2.0 * omega;
+}
+
+template <int Dim>
+RunResult run_case(const CaseConfig& config, sph::Simulation<Dim>& sim,
+                   const BuiltScene<Dim>& built, const std::vector<RunObserver<Dim>*>& observers,
+                   const std::function<void(const RunProgress&)>& progress) {
+  RunResult result;
+  const auto start = std::chrono::steady_clock::now();
+  const auto& p = sim.scene().particles;
+  result.particles = p.size();
+  double total_mass = 0.0;
+  for (double m : p.mass) total_mass += m;
+  const double energy_scale = total_mass * config.gravity * config.geometry.column_height;
+  const double rest_energy = config.output.rest_kinetic_energy * energy_scale;
+  auto report = [&](bool settling) {
+    if (progress) progress({sim.time(), config.end_time, sim.steps(), sim.last_dt(), settling});
+  };
+
+  try {
+    // Stage 1: geostatic settling, gate closed.
+    if (config.settling.duration > 0.0) {
+      const double c = sim.scene().material->wave_speed(sim.scene().material->reference_density());
+      sim.set_damping(config.settling.damping >= 0.0 ? config.settling.damping
+                                                     : critical_settling_damping(config, c));
+      sim.set_time(-config.settling.duration);
+      while (sim.time() < 0.0) {
+        sim.step();
+        if (sim.steps() % 64 == 0) report(true);
+      }
+      result.settling_steps = sim.steps();
+      result.settling_residual = sim.energy().kinetic / energy_scale;
+      sim.set_damping(0.0);
+      // The free stage starts from rest: what settling left is its residual.
+      for (auto& v : sim.mutable_scene().particles.velocity) v.setZero();
+    }
+    sim.set_time(0.0);
+
+    // Stage 2: release.
+    if (built.gate_wall >= 0) {
+      if (config.geometry.gate == GateMode::lift) {
+        sph::Vec<Dim> up = sph::Vec<Dim>::Zero();
+        up[1] = config.geometry.gate_speed;
+        sim.set_wall_velocity(built.gate_wall, up);
+      } else {
+        sim.remove_wall(built.gate_wall);
+      }
+    }
+    double next_output = 0.0;
+    auto output = [&] {
+      ColumnMetrics m = measure_column<Dim>(config, sim.scene().particles, sim.time());
+      m.step = sim.steps();
+      m.dt = sim.last_dt();
+      for (auto* o : observers) o->on_output(sim, m);
+      result.final_metrics = m;
+      next_output += config.output.interval;
+    };
+    output();
+    double last_moving = 0.0;
+    while (sim.time() < config.end_time - 1e-12) {
+      sim.step();
+      if (sim.last_energy().kinetic > rest_energy) last_moving = sim.time();
+      if (sim.time() >= next_output - 1e-12) output();
+      if (sim.steps() % 64 == 0) report(false);
+    }
+    if (result.final_metrics.t < sim.time()) output();
+    result.time_to_rest =
+        sim.energy().kinetic <= rest_energy ? last_moving : -1.0;
+  } catch (const sph::InstabilityError& e) {
+    result.status = std::string("unstable: ") + e.what();
+    result.unstable = true;
+  }
+  report(false);
+  result.steps = sim.steps();
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.particle_steps_per_s =
+      result.wall_time_s > 0.0 ? static_cast<double>(result.steps) * static_cast<double>(p.size()) /
+                                     result.wall_time_s
+                               : 0.0;
+  result.failure_surface_angle_deg =
+      failure_surface_angle_deg<Dim>(config, sim.scene().particles, 0.5 * config.sph.spacing);
+  result.timings = sim.timings();
+  return result;
+}
+
+template RunResult run_case<2>(const CaseConfig&, sph::Simulation<2>&, const BuiltScene<2>&,
+                               const std::vector<RunObserver<2>*>&,
+                               const std::function<void(const RunProgress&)>&);
+template RunResult run_case<3>(const CaseConfig&, sph::Simulation<3>&, const BuiltScene<3>&,
+                               const std::vector<RunObserver<3>*>&,
+                               const std::function<void(const RunProgress&)>&);
+
+}  // namespace mesosph::scenario

@@ -1,0 +1,81 @@
+#pragma once
+// Objective stress rates. Green-Naghdi (Eq. 36): the stress is updated in the frame that rotates
+// with R from the polar decomposition F = R U. Jaumann: the frame rotates with the spin W, through
+// the Hughes-Winget increment Q = (I - W dt/2)^-1 (I + W dt/2), exactly orthogonal.
+#include <cmath>
+
+#include <Eigen/SVD>
+
+#include "solver/sph/vector_types.hpp"
+
+namespace mesosph::sph {
+
+// R of F = R U, embedded in 3x3.
+template <int Dim>
+inline Mat3 polar_rotation(const Mat<Dim>& f) {
+  Mat3 r = Mat3::Identity();
+  if constexpr (Dim == 2) {
+    // In 2D the rotation angle of the polar decomposition has a closed form.
+    const double angle = std::atan2(f(1, 0) - f(0, 1), f(0, 0) + f(1, 1));
+    const double c = std::cos(angle), s = std::sin(angle);
+    r(0, 0) = c;
+    r(0, 1) = -s;
+    r(1, 0) = s;
+    r(1, 1) = c;
+  } else {
+    Eigen::JacobiSVD<Mat3> svd(f, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Mat3 u = svd.matrixU();
+    const Mat3 v = svd.matrixV();
+    if ((u * v.transpose()).determinant() < 0.0) u.col(2) = -u.col(2);
+    r = u * v.transpose();
+  }
+  return r;
+}
+
+inline Mat3 jaumann_increment(const Mat3& spin, double dt) {
+  const Mat3 identity = Mat3::Identity();
+  return (identity - 0.5 * dt * spin).inverse() * (identity + 0.5 * dt * spin);
+}
+
+}  // namespace mesosph::sph
+
+namespace mesosph::sph {
+
+// One step of an objective stress update, split around the constitutive call:
+//   frame_stress + strain_increment -> material -> new frame stress -> rotate_back.
+struct ObjectiveStep {
+  Mat3 frame_stress;      // stress seen by the material before the step
+  Mat3 strain_increment;  // D dt in the material's frame
+  Mat3 rotate_back;       // new spatial stress = rotate_back * frame stress * rotate_back^T
+};
+
+// Advances F by dF = L F dt and returns the quantities above for the chosen rate.
+template <int Dim>
+inline ObjectiveStep begin_objective_step(const Mat3& stress, Mat<Dim>& deformation_gradient,
+                                          const Mat<Dim>& velocity_gradient, double dt,
+                                          bool green_naghdi) {
+  const Mat<Dim>& l = velocity_gradient;
+  const Mat3 rate = embed3<Dim>(Mat<Dim>(0.5 * (l + l.transpose())));
+  const Mat<Dim> f_old = deformation_gradient;
+  const Mat<Dim> f_new = (Mat<Dim>::Identity() + dt * l) * f_old;
+  deformation_gradient = f_new;
+  ObjectiveStep s;
+  if (green_naghdi) {
+    // Eq. 36: the material lives in the frame of R (F = R U); the strain increment is pulled
+    // back with the mid-step rotation.
+    const Mat3 r_old = polar_rotation<Dim>(f_old);
+    const Mat3 r_mid = polar_rotation<Dim>(Mat<Dim>(0.5 * (f_old + f_new)));
+    s.frame_stress = r_old.transpose() * stress * r_old;
+    s.strain_increment = dt * (r_mid.transpose() * rate * r_mid);
+    s.rotate_back = polar_rotation<Dim>(f_new);
+  } else {
+    const Mat3 spin = embed3<Dim>(Mat<Dim>(0.5 * (l - l.transpose())));
+    const Mat3 q = jaumann_increment(spin, dt);
+    s.frame_stress = q * stress * q.transpose();
+    s.strain_increment = dt * rate;
+    s.rotate_back = Mat3::Identity();
+  }
+  return s;
+}
+
+}  // namespace mesosph::sph

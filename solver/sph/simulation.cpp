@@ -1,0 +1,430 @@
+#include "solver/sph/simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "solver/sph/instability.hpp"
+#include "solver/sph/objective_rate.hpp"
+
+namespace mesosph::sph {
+namespace {
+
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& sink) : sink_(sink), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedTimer() {
+    sink_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  double& sink_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// Eq. 6: Monaghan's artificial viscosity, acting only between approaching particles.
+inline double artificial_viscosity(const SphParameters& p, double h, double v_dot_x, double r2,
+                                   double c_ij, double rho_ij) {
+  if (v_dot_x >= 0.0) return 0.0;
+  const double guard = p.viscosity_epsilon * h;
+  const double phi = h * v_dot_x / (r2 + guard * guard);
+  return (-p.viscosity_alpha * c_ij * phi + p.viscosity_beta * phi * phi) / rho_ij;
+}
+
+}  // namespace
+
+template <int Dim>
+Simulation<Dim>::Simulation(Scene<Dim> scene)
+    : scene_(std::move(scene)), kernel_(scene_.sph.smoothing_length()) {
+  scene_.wall_particles.resize_state();
+  const std::size_t n = scene_.particles.size();
+  stress_block_.resize(n);
+  sound_speed_.resize(n);
+  strain_increment_.resize(n);
+  material_frame_stress_.resize(n);
+  // Energy guard: kinetic energy may never exceed twice what the start state holds (kinetic plus
+  // an elastic estimate sigma:sigma / (2 rho c^2)) plus twice the potential energy released so
+  // far, plus the energy of a free fall over the domain's size.
+  double mass = 0.0, start_energy = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& p = scene_.particles;
+    mass += p.mass[i];
+    const double c = scene_.material->wave_speed(p.density[i]);
+    start_energy += 0.5 * p.mass[i] * p.velocity[i].squaredNorm() +
+                    p.mass[i] * p.stress[i].squaredNorm() / (2.0 * p.density[i] * p.density[i] * c * c);
+  }
+  const double size = (scene_.domain_max - scene_.domain_min).norm();
+  energy_budget_ = 2.0 * start_energy + mass * scene_.gravity.norm() * size + 1e-300;
+  last_energy_ = energy();
+  initial_potential_ = last_energy_.potential;
+}
+
+template <int Dim>
+void Simulation<Dim>::set_wall_velocity(int wall, const Vec<Dim>& velocity) {
+  scene_.walls.at(wall).velocity = velocity;
+}
+
+template <int Dim>
+void Simulation<Dim>::remove_wall(int wall) {
+  scene_.walls.at(wall).active = false;
+  walls_changed_ = true;
+}
+
+template <int Dim>
+EnergyState Simulation<Dim>::energy() const {
+  const auto& p = scene_.particles;
+  double kinetic = 0.0, potential = 0.0;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+#pragma omp parallel for reduction(+ : kinetic, potential) schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    kinetic += 0.5 * p.mass[i] * p.velocity[i].squaredNorm();
+    potential -= p.mass[i] * scene_.gravity.dot(p.position[i]);
+  }
+  return {kinetic, potential};
+}
+
+template <int Dim>
+double Simulation<Dim>::stable_time_step() const {
+  const auto& p = scene_.particles;
+  const double h = kernel_.smoothing_length();
+  double max_signal = 0.0, max_acceleration = 0.0;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+#pragma omp parallel for reduction(max : max_signal, max_acceleration) schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const double c = scene_.material->wave_speed(p.density[i]);
+    max_signal = std::max(max_signal, c + p.velocity[i].norm());
+    max_acceleration = std::max(max_acceleration, p.acceleration[i].norm());
+  }
+  double dt = std::numeric_limits<double>::max();
+  if (max_signal > 0.0) dt = scene_.sph.cfl * h / max_signal;
+  // Monaghan's force criterion guards against large accelerations at contacts.
+  if (max_acceleration > 0.0) dt = std::min(dt, 0.25 * std::sqrt(h / max_acceleration));
+  return dt;
+}
+
+template <int Dim>
+void Simulation<Dim>::build_neighbour_lists() {
+  ScopedTimer timer(timings_.neighbour_search);
+  const double cell = kernel_.support_radius();
+  material_cells_.build(scene_.particles.position, cell);
+  const auto& w = scene_.wall_particles;
+  bool moving = false;
+  for (const auto& wall : scene_.walls) moving = moving || (wall.active && wall.velocity.squaredNorm() > 0.0);
+  if (walls_changed_ || moving) {
+    active_wall_positions_.clear();
+    active_wall_index_.clear();
+    for (std::size_t k = 0; k < w.size(); ++k) {
+      if (!scene_.walls[w.wall[k]].active) continue;
+      active_wall_positions_.push_back(w.position[k]);
+      active_wall_index_.push_back(static_cast<std::uint32_t>(k));
+    }
+    wall_cells_.build(active_wall_positions_, cell);
+    walls_changed_ = false;
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::extrapolate_wall_state(bool velocity_only) {
+  auto& w = scene_.wall_particles;
+  const auto& p = scene_.particles;
+  const double radius = kernel_.support_radius();
+  const auto& material = *scene_.material;
+  const std::ptrdiff_t m = static_cast<std::ptrdiff_t>(active_wall_index_.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t a = 0; a < m; ++a) {
+    const std::uint32_t k = active_wall_index_[a];
+    const Vec<Dim> xw = w.position[k];
+    double sum_w = 0.0;
+    Mat3 sum_stress = Mat3::Zero();
+    Vec<Dim> sum_rho_r = Vec<Dim>::Zero();
+    Vec<Dim> sum_velocity = Vec<Dim>::Zero();
+    material_cells_.for_each_within(xw, radius, [&](std::uint32_t j, const Vec<Dim>& xj) {
+      const double wij = kernel_.value((xw - xj).norm());
+      sum_w += wij;
+      sum_velocity += wij * p.velocity[j];
+      if (velocity_only) return;
+      sum_stress += wij * p.stress[j];
+      sum_rho_r += (wij * p.density[j]) * (xw - xj);
+    });
+    if (sum_w <= 0.0) {
+      w.wetted[k] = 0;
+      continue;
+    }
+    w.wetted[k] = 1;
+    const Wall<Dim>& wall = scene_.walls[w.wall[k]];
+    const Vec<Dim> v = sum_velocity / sum_w;
+    const bool no_slip = wall.friction == WallFriction::no_slip;
+    // Free slip mirrors the normal velocity relative to the wall and keeps the tangential one;
+    // no slip reverses both.
+    w.velocity[k] = no_slip ? Vec<Dim>(2.0 * wall.velocity - v)
+                            : Vec<Dim>(v - 2.0 * (v - wall.velocity).dot(wall.normal) * wall.normal);
+    if (velocity_only) continue;
+    // Adami et al. 2012, Eq. 27: hydrostatic correction for gravity (walls here do not accelerate).
+    const double correction = scene_.gravity.dot(sum_rho_r) / sum_w;
+    const Mat3 extrapolated = sum_stress / sum_w - correction * Mat3::Identity();
+    // Free slip mirrors the stress across the wall plane: the shear traction on the wall vanishes.
+    Vec<3> n3 = Vec<3>::Zero();
+    n3.template head<Dim>() = wall.normal;
+    const Mat3 reflection = Mat3::Identity() - 2.0 * n3 * n3.transpose();
+    w.stress[k] = no_slip ? extrapolated : Mat3(reflection * extrapolated * reflection);
+    w.density[k] = material.wall_density(w.stress[k]);
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::compute_accelerations() {
+  ScopedTimer timer(timings_.interactions);
+  auto& p = scene_.particles;
+  const auto& w = scene_.wall_particles;
+  const auto& sph = scene_.sph;
+  const double h = kernel_.smoothing_length();
+  const double radius = kernel_.support_radius();
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    stress_block_[i] = p.stress[i].template topLeftCorner<Dim, Dim>();
+    sound_speed_[i] = scene_.material->wave_speed(p.density[i]);
+  }
+  extrapolate_wall_state(false);
+  const double wall_volume = w.volume;
+
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const Vec<Dim> xi = p.position[i];
+    const Vec<Dim> vi = p.velocity[i];
+    const double rho_i = p.density[i];
+    const double c_i = sound_speed_[i];
+    const Mat<Dim> sigma_i = stress_block_[i];
+    Vec<Dim> acceleration = Vec<Dim>::Zero();
+
+    // One pair term of Eq. 5: m_j [(sigma_i + sigma_j) / (rho_i rho_j) - Pi_ij I] grad_i W. The
+    // paper writes +Pi_ij; with tension-positive stress the viscous pressure enters with a minus.
+    auto pair = [&](const Vec<Dim>& xj, const Vec<Dim>& vj, double m_j, double rho_j,
+                    const Mat<Dim>& sigma_j, double c_j) -> Vec<Dim> {
+      const Vec<Dim> x_ij = xi - xj;
+      const double r2 = x_ij.squaredNorm();
+      const Vec<Dim> grad = x_ij * kernel_.derivative_over_r(std::sqrt(r2));
+      const double pi_ij = artificial_viscosity(sph, h, (vi - vj).dot(x_ij), r2,
+                                                0.5 * (c_i + c_j), 0.5 * (rho_i + rho_j));
+      return m_j * (((sigma_i + sigma_j) / (rho_i * rho_j)) * grad - pi_ij * grad);
+    };
+
+    material_cells_.for_each_within(xi, radius, [&](std::uint32_t j, const Vec<Dim>& xj) {
+      if (j == static_cast<std::uint32_t>(i)) return;
+      acceleration += pair(xj, p.velocity[j], p.mass[j], p.density[j], stress_block_[j],
+                           sound_speed_[j]);
+    });
+    double floor_normal = 0.0;
+    wall_cells_.for_each_within(xi, radius, [&](std::uint32_t a, const Vec<Dim>& xj) {
+      const std::uint32_t k = active_wall_index_[a];
+      if (!w.wetted[k]) return;
+      const double rho_w = w.density[k];
+      const Mat<Dim> sigma_w = w.stress[k].template topLeftCorner<Dim, Dim>();
+      const Vec<Dim> f = pair(xj, w.velocity[k], rho_w * wall_volume, rho_w, sigma_w, c_i);
+      acceleration += f;
+      const Wall<Dim>& wall = scene_.walls[w.wall[k]];
+      if (wall.friction == WallFriction::coulomb) floor_normal += f.dot(wall.normal);
+    });
+    p.acceleration[i] = acceleration + scene_.gravity;
+    p.floor_normal_acceleration[i] = floor_normal;
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::compute_deformation_rates() {
+  // Continuity (Eq. 5, first line) and L = grad v = sum_j V_j (v_j - v_i) (x) grad_i W, from the
+  // velocities after the kick: the wave equations are then integrated symplectically.
+  ScopedTimer timer(timings_.interactions);
+  auto& p = scene_.particles;
+  const auto& w = scene_.wall_particles;
+  const double radius = kernel_.support_radius();
+  extrapolate_wall_state(true);
+  const double wall_volume = w.volume;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const Vec<Dim> xi = p.position[i];
+    const Vec<Dim> vi = p.velocity[i];
+    double density_rate = 0.0;
+    Mat<Dim> velocity_gradient = Mat<Dim>::Zero();
+    auto pair = [&](const Vec<Dim>& xj, const Vec<Dim>& vj, double m_j, double rho_j) {
+      const Vec<Dim> x_ij = xi - xj;
+      const Vec<Dim> grad = x_ij * kernel_.derivative_over_r(x_ij.norm());
+      const Vec<Dim> v_ij = vi - vj;
+      density_rate += m_j * v_ij.dot(grad);
+      velocity_gradient -= (m_j / rho_j) * v_ij * grad.transpose();
+    };
+    material_cells_.for_each_within(xi, radius, [&](std::uint32_t j, const Vec<Dim>& xj) {
+      if (j == static_cast<std::uint32_t>(i)) return;
+      pair(xj, p.velocity[j], p.mass[j], p.density[j]);
+    });
+    wall_cells_.for_each_within(xi, radius, [&](std::uint32_t a, const Vec<Dim>& xj) {
+      const std::uint32_t k = active_wall_index_[a];
+      if (!w.wetted[k]) return;
+      pair(xj, w.velocity[k], w.density[k] * wall_volume, w.density[k]);
+    });
+    p.density_rate[i] = density_rate;
+    p.velocity_gradient[i] = velocity_gradient;
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::apply_floor_friction(double dt) {
+  // Coulomb's law at the floor: the tangential traction is at most mu times the normal one;
+  // below that limit the particle sticks (its tangential velocity relative to the floor stops).
+  int floor = -1;
+  for (std::size_t k = 0; k < scene_.walls.size(); ++k)
+    if (scene_.walls[k].active && scene_.walls[k].friction == WallFriction::coulomb)
+      floor = static_cast<int>(k);
+  if (floor < 0) return;
+  const Wall<Dim>& wall = scene_.walls[floor];
+  auto& p = scene_.particles;
+  const Vec<Dim> nrm = wall.normal;
+  const double mu = wall.friction_coefficient;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const double normal = p.floor_normal_acceleration[i];
+    if (normal <= 0.0) continue;
+    const Vec<Dim> v_rel = p.velocity[i] - wall.velocity;
+    const Vec<Dim> a = p.acceleration[i];
+    const Vec<Dim> trial = (v_rel - v_rel.dot(nrm) * nrm) + dt * (a - a.dot(nrm) * nrm);
+    const double trial_speed = trial.norm();
+    const double limit = mu * normal * dt;  // largest tangential velocity change friction allows
+    if (trial_speed <= limit) {
+      p.acceleration[i] -= trial / dt;
+    } else {
+      p.acceleration[i] -= (mu * normal / trial_speed) * trial;
+    }
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::kick(double dt) {
+  ScopedTimer timer(timings_.integration);
+  auto& p = scene_.particles;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i)
+    p.velocity[i] += dt * (p.acceleration[i] - damping_ * p.velocity[i]);
+}
+
+template <int Dim>
+void Simulation<Dim>::drift(double dt) {
+  ScopedTimer timer(timings_.integration);
+  auto& p = scene_.particles;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    p.position[i] += dt * p.velocity[i];
+    p.density[i] += dt * p.density_rate[i];
+  }
+  auto& w = scene_.wall_particles;
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    const Wall<Dim>& wall = scene_.walls[w.wall[k]];
+    if (wall.active) w.position[k] += dt * wall.velocity;
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::update_stress(double dt) {
+  ScopedTimer timer(timings_.stress_update);
+  auto& p = scene_.particles;
+  auto& material = *scene_.material;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+  if (material.is_fluid()) {
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) p.stress[i] = material.stress_from_density(p.density[i]);
+    return;
+  }
+  const bool green_naghdi = scene_.sph.stress_rate == StressRate::green_naghdi;
+  rotation_scratch_.resize(p.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const ObjectiveStep s = begin_objective_step<Dim>(p.stress[i], p.deformation_gradient[i],
+                                                      p.velocity_gradient[i], dt, green_naghdi);
+    material_frame_stress_[i] = s.frame_stress;
+    strain_increment_[i] = s.strain_increment;
+    rotation_scratch_[i] = s.rotate_back;
+  }
+  // The material sees disjoint chunks in parallel; each chunk is a contiguous span.
+  constexpr std::ptrdiff_t chunk = 1024;
+  const std::ptrdiff_t chunks = (n + chunk - 1) / chunk;
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::ptrdiff_t c = 0; c < chunks; ++c) {
+    const std::size_t begin = static_cast<std::size_t>(c * chunk);
+    const std::size_t count = static_cast<std::size_t>(std::min(chunk, n - c * chunk));
+    material::StressUpdateInput in{
+        std::span<const Mat3>(strain_increment_).subspan(begin, count),
+        std::span<const double>(p.density).subspan(begin, count)};
+    material.update_stress(in, std::span<Mat3>(material_frame_stress_).subspan(begin, count));
+  }
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    p.stress[i] = rotation_scratch_[i] * material_frame_stress_[i] * rotation_scratch_[i].transpose();
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::check_stability() {
+  const auto& p = scene_.particles;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+  std::ptrdiff_t bad = n;
+#pragma omp parallel for reduction(min : bad) schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const bool finite = p.position[i].allFinite() && p.velocity[i].allFinite() &&
+                        p.stress[i].allFinite() && std::isfinite(p.density[i]);
+    const bool inside = (p.position[i].array() >= scene_.domain_min.array()).all() &&
+                        (p.position[i].array() <= scene_.domain_max.array()).all();
+    if (!finite || !inside) bad = std::min(bad, i);
+  }
+  if (bad < n) {
+    const std::size_t i = static_cast<std::size_t>(bad);
+    std::string quantity;
+    if (!p.position[i].allFinite()) quantity = "position is not finite";
+    else if (!p.velocity[i].allFinite()) quantity = "velocity is not finite";
+    else if (!p.stress[i].allFinite()) quantity = "stress is not finite";
+    else if (!std::isfinite(p.density[i])) quantity = "density is not finite";
+    else quantity = "position left the domain";
+    std::string where = "at (";
+    for (int d = 0; d < Dim; ++d) where += (d ? ", " : "") + std::to_string(p.position[i][d]);
+    where += ") m";
+    throw InstabilityError(time_, steps_, p.id[i], quantity, where);
+  }
+  const EnergyState e = energy();
+  last_energy_ = e;
+  const double released = std::max(initial_potential_ - e.potential, 0.0);
+  if (!(e.kinetic <= 2.0 * released + energy_budget_)) {
+    throw InstabilityError(time_, steps_, -1, "runaway kinetic energy",
+                           std::to_string(e.kinetic) + " J against at most " +
+                               std::to_string(2.0 * released + energy_budget_) +
+                               " J the released potential energy allows");
+  }
+}
+
+template <int Dim>
+double Simulation<Dim>::step() {
+  // Symplectic Euler: the kick uses the stresses of step n, the continuity equation and the
+  // stress rate use the kicked velocities (forward Euler on the wave equations would grow).
+  build_neighbour_lists();
+  compute_accelerations();
+  const double dt = stable_time_step();
+  apply_floor_friction(dt);
+  kick(dt);
+  compute_deformation_rates();
+  drift(dt);
+  update_stress(dt);
+  time_ += dt;
+  ++steps_;
+  last_dt_ = dt;
+  check_stability();
+  return dt;
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace mesosph::sph

@@ -1,0 +1,87 @@
+#pragma once
+// The explicit SPH loop (paper section 2.1): neighbour search, wall extrapolation, continuity and
+// momentum (Eq. 5) with Monaghan viscosity (Eq. 6), Coulomb floor friction, symplectic Euler
+// integration, and the objective stress update through the material.
+#include <cstdint>
+#include <vector>
+
+#include "solver/sph/cell_list.hpp"
+#include "solver/sph/kernel.hpp"
+#include "solver/sph/scene.hpp"
+
+namespace mesosph::sph {
+
+// Wall-clock seconds spent in each part of the step, accumulated since construction.
+struct StepTimings {
+  double neighbour_search = 0.0;
+  double interactions = 0.0;
+  double stress_update = 0.0;
+  double integration = 0.0;
+};
+
+struct EnergyState {
+  double kinetic = 0.0;
+  double potential = 0.0;  // -sum m g.x
+};
+
+template <int Dim>
+class Simulation {
+ public:
+  explicit Simulation(Scene<Dim> scene);
+
+  // Advances one step and returns its dt. Throws InstabilityError when the state goes bad.
+  double step();
+
+  // Velocity-proportional damping a -= c v (1/s), used by the geostatic settling stage.
+  void set_damping(double coefficient) { damping_ = coefficient; }
+  void set_wall_velocity(int wall, const Vec<Dim>& velocity);
+  void remove_wall(int wall);
+  void set_time(double t) { time_ = t; }
+
+  double time() const { return time_; }
+  std::uint64_t steps() const { return steps_; }
+  double last_dt() const { return last_dt_; }
+  const Scene<Dim>& scene() const { return scene_; }
+  Scene<Dim>& mutable_scene() { return scene_; }
+  const StepTimings& timings() const { return timings_; }
+  EnergyState energy() const;
+  // Energy at the end of the last step (computed by its stability check).
+  const EnergyState& last_energy() const { return last_energy_; }
+  // Largest stable time step for the current state.
+  double stable_time_step() const;
+
+ private:
+  void build_neighbour_lists();
+  void extrapolate_wall_state(bool velocity_only);
+  void compute_accelerations();
+  void compute_deformation_rates();
+  void apply_floor_friction(double dt);
+  void kick(double dt);
+  void drift(double dt);
+  void update_stress(double dt);
+  void check_stability();
+
+  Scene<Dim> scene_;
+  CubicSplineKernel<Dim> kernel_;
+  CellList<Dim> material_cells_;
+  CellList<Dim> wall_cells_;
+  std::vector<Vec<Dim>> active_wall_positions_;
+  std::vector<std::uint32_t> active_wall_index_;
+  bool walls_changed_ = true;
+  // Per-step scratch.
+  std::vector<Mat<Dim>> stress_block_;  // in-plane block of the stress, for the momentum sum
+  std::vector<double> sound_speed_;
+  std::vector<material::Mat3> strain_increment_;
+  std::vector<material::Mat3> material_frame_stress_;
+  std::vector<Mat3> rotation_scratch_;
+  double damping_ = 0.0;
+  double time_ = 0.0;
+  double last_dt_ = 0.0;
+  std::uint64_t steps_ = 0;
+  double energy_budget_ = 0.0;  // kinetic energy beyond released potential + this is a runaway
+  double initial_potential_ = 0.0;
+  StepTimings timings_;
+  EnergyState last_energy_;
+};
+
+}  // namespace mesosph::sph

@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One GoogleTest executable per area, mirroring solver/ and viz/.
+function(mesosph_test_suite name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(mesosph_${name}_tests ${sources})
+  target_link_libraries(mesosph_${name}_tests PRIVATE ${ARGN} GTest::gtest_main mesosph_warnings)
+  target_compile_definitions(mesosph_${name}_tests PRIVATE
+                             MESOSPH_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/reference"
+                             MESOSPH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
+                             MESOSPH_BINARY="$<TARGET_FILE:mesosph>")
+  gtest_discover_tests(mesosph_${name}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
+endfunction()
+
+mesosph_test_suite(sph mesosph_solver)
+mesosph_test_suite(material mesosph_solver)
+mesosph_test_suite(scenario mesosph_solver)
+mesosph_test_suite(micro mesosph_micro)
+mesosph_test_suite(validation mesosph_solver)
+if(MESOSPH_BUILD_VIZ)
+  mesosph_test_suite(viz mesosph_viz mesosph_solver)
+  mesosph_link_renderer(mesosph_viz_tests)
+endif()

@@ -1,0 +1,99 @@
+// Objective stress rates on the classic test: hypoelastic simple shear (Dienes 1979).
+// Jaumann: sigma_xy = G sin(gamma) (spurious oscillation); Green-Naghdi: monotonic growth.
+// Rigid rotation: both rotate the stress rigidly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "solver/material/linear_elastic.hpp"
+#include "solver/sph/objective_rate.hpp"
+
+namespace mesosph::sph {
+namespace {
+
+Mat3 integrate(const Mat<2>& velocity_gradient, double duration, int steps, bool green_naghdi,
+               const Mat3& initial, const material::ElasticParameters& elastic) {
+  Mat3 stress = initial;
+  Mat<2> f = Mat<2>::Identity();
+  const double dt = duration / steps;
+  for (int s = 0; s < steps; ++s) {
+    const ObjectiveStep step = begin_objective_step<2>(stress, f, velocity_gradient, dt, green_naghdi);
+    const Mat3 frame = step.frame_stress + material::hooke_increment(elastic, step.strain_increment);
+    stress = step.rotate_back * frame * step.rotate_back.transpose();
+  }
+  return stress;
+}
+
+TEST(ObjectiveRate, JaumannSimpleShearOscillatesAsGSinGamma) {
+  const material::ElasticParameters e{1000.0, 2.6e6, 0.3};
+  const double g = e.shear_modulus();
+  Mat<2> l = Mat<2>::Zero();
+  l(0, 1) = 1.0;  // shear rate 1/s
+  for (double gamma : {1.0, 2.0, 3.5}) {
+    const Mat3 s = integrate(l, gamma, 20000, false, Mat3::Zero(), e);
+    EXPECT_NEAR(s(0, 1) / g, std::sin(gamma), 2e-3) << "gamma = " << gamma;
+    EXPECT_NEAR(s(0, 0) / g, 1.0 - std::cos(gamma), 2e-3);
+  }
+}
+
+TEST(ObjectiveRate, GreenNaghdiSimpleShearStaysMonotonic) {
+  const material::ElasticParameters e{1000.0, 2.6e6, 0.3};
+  const double g = e.shear_modulus();
+  Mat<2> l = Mat<2>::Zero();
+  l(0, 1) = 1.0;
+  double previous = 0.0;
+  for (double gamma : {1.0, 2.0, 4.0, 8.0}) {
+    const Mat3 s = integrate(l, gamma, 20000, true, Mat3::Zero(), e);
+    EXPECT_GT(s(0, 1), previous) << "gamma = " << gamma;
+    previous = s(0, 1);
+  }
+  // Dienes 1979 closed form with beta = atan(gamma / 2):
+  //   sigma_xy = 2G cos 2b (2b - 2 tan 2b ln cos b - tan b)
+  for (double gamma : {1.0, 4.0}) {
+    const double b = std::atan(gamma / 2.0);
+    const double closed = 2.0 * std::cos(2 * b) *
+                          (2 * b - 2 * std::tan(2 * b) * std::log(std::cos(b)) - std::tan(b));
+    const Mat3 s = integrate(l, gamma, 40000, true, Mat3::Zero(), e);
+    EXPECT_NEAR(s(0, 1) / g, closed, 2e-3 * std::abs(closed)) << "gamma = " << gamma;
+  }
+}
+
+TEST(ObjectiveRate, RigidRotationRotatesTheStress) {
+  const material::ElasticParameters e{1000.0, 2.6e6, 0.3};
+  Mat3 initial = Mat3::Zero();
+  initial(0, 0) = -100.0;
+  initial(1, 1) = -300.0;
+  initial(2, 2) = -50.0;
+  Mat<2> spin = Mat<2>::Zero();
+  spin(0, 1) = -1.0;
+  spin(1, 0) = 1.0;  // rotation rate 1 rad/s
+  const double angle = std::numbers::pi / 3.0;
+  Mat3 r = Mat3::Identity();
+  r(0, 0) = std::cos(angle);
+  r(0, 1) = -std::sin(angle);
+  r(1, 0) = std::sin(angle);
+  r(1, 1) = std::cos(angle);
+  const Mat3 expected = r * initial * r.transpose();
+  for (bool gn : {true, false}) {
+    const Mat3 s = integrate(spin, angle, 4000, gn, initial, e);
+    EXPECT_LT((s - expected).norm() / expected.norm(), 1e-3) << (gn ? "Green-Naghdi" : "Jaumann");
+  }
+}
+
+TEST(ObjectiveRate, PolarRotationRecoversR) {
+  const double angle = 0.7;
+  Mat<2> r;
+  r << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+  Mat<2> u;
+  u << 1.3, 0.2, 0.2, 0.8;
+  const Mat3 r2 = polar_rotation<2>(Mat<2>(r * u));
+  EXPECT_NEAR((r2.topLeftCorner<2, 2>() - r).norm(), 0.0, 1e-12);
+  Mat<3> r3 = Eigen::AngleAxisd(0.9, Vec<3>(1, 2, 3).normalized()).toRotationMatrix();
+  Mat<3> u3;
+  u3 << 1.2, 0.1, 0.0, 0.1, 0.9, 0.05, 0.0, 0.05, 1.1;
+  EXPECT_NEAR((polar_rotation<3>(Mat<3>(r3 * u3)) - r3).norm(), 0.0, 1e-10);
+}
+
+}  // namespace
+}  // namespace mesosph::sph

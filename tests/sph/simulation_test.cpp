@@ -1,0 +1,93 @@
+// Pairwise forces conserve momentum; results do not depend on the thread count.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <random>
+
+#include "solver/material/linear_elastic.hpp"
+#include "solver/sph/simulation.hpp"
+
+namespace mesosph::sph {
+namespace {
+
+template <int Dim>
+Scene<Dim> free_block(unsigned seed) {
+  Scene<Dim> scene;
+  scene.sph.spacing = 0.01;
+  scene.sph.viscosity_alpha = 0.5;
+  scene.sph.viscosity_beta = 0.5;
+  scene.material = std::make_shared<material::LinearElastic>(material::ElasticParameters{2000.0, 1e6, 0.3});
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.002, 0.002), speed(-0.5, 0.5), s(-2000, 2000);
+  const int n = 12, nz = Dim == 3 ? 6 : 1;
+  auto& p = scene.particles;
+  p.resize(static_cast<std::size_t>(n * n * nz));
+  std::size_t k = 0;
+  for (int c = 0; c < nz; ++c)
+    for (int b = 0; b < n; ++b)
+      for (int a = 0; a < n; ++a, ++k) {
+        Vec<Dim> x;
+        x[0] = a * 0.01 + jitter(rng);
+        x[1] = b * 0.01 + jitter(rng);
+        if constexpr (Dim == 3) x[2] = c * 0.01 + jitter(rng);
+        p.position[k] = p.initial_position[k] = x;
+        for (int d = 0; d < Dim; ++d) p.velocity[k][d] = speed(rng);
+        Mat3 st;
+        st << s(rng), s(rng), s(rng), 0, s(rng), s(rng), 0, 0, s(rng);
+        p.stress[k] = 0.5 * (st + st.transpose());
+        p.density[k] = 2000.0 * (1.0 + 0.01 * jitter(rng) / 0.002);
+        p.mass[k] = 2000.0 * std::pow(0.01, Dim);
+        p.id[k] = static_cast<std::int64_t>(k);
+      }
+  scene.domain_min = Vec<Dim>::Constant(-10.0);
+  scene.domain_max = Vec<Dim>::Constant(10.0);
+  return scene;
+}
+
+template <int Dim>
+Vec<Dim> momentum(const ParticleSet<Dim>& p) {
+  Vec<Dim> m = Vec<Dim>::Zero();
+  for (std::size_t i = 0; i < p.size(); ++i) m += p.mass[i] * p.velocity[i];
+  return m;
+}
+
+template <int Dim>
+void check_momentum_conservation() {
+  Simulation<Dim> sim(free_block<Dim>(7));
+  const Vec<Dim> before = momentum(sim.scene().particles);
+  double scale = 0.0;
+  for (std::size_t i = 0; i < sim.scene().particles.size(); ++i)
+    scale += sim.scene().particles.mass[i] * sim.scene().particles.velocity[i].norm();
+  for (int s = 0; s < 20; ++s) sim.step();
+  const Vec<Dim> after = momentum(sim.scene().particles);
+  // Velocities changed a lot (the stresses are random), the total momentum did not.
+  double change = 0.0;
+  for (std::size_t i = 0; i < sim.scene().particles.size(); ++i) change += sim.scene().particles.acceleration[i].norm();
+  EXPECT_GT(change, 1.0);
+  EXPECT_LT((after - before).norm(), 1e-12 * scale);
+}
+
+TEST(Simulation, PairwiseForcesConserveMomentum2D) { check_momentum_conservation<2>(); }
+TEST(Simulation, PairwiseForcesConserveMomentum3D) { check_momentum_conservation<3>(); }
+
+TEST(Simulation, ResultsDoNotDependOnTheThreadCount) {
+  const int max_threads = omp_get_max_threads();
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    Simulation<2> sim(free_block<2>(11));
+    for (int s = 0; s < 30; ++s) sim.step();
+    return sim.scene().particles;
+  };
+  const auto one = run(1);
+  const auto two = run(2);
+  omp_set_num_threads(max_threads);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    worst = std::max(worst, (one.position[i] - two.position[i]).norm());
+    worst = std::max(worst, (one.stress[i] - two.stress[i]).norm() * 1e-9);
+  }
+  EXPECT_LE(worst, 1e-15);
+}
+
+}  // namespace
+}  // namespace mesosph::sph

@@ -1,0 +1,35 @@
+// Martin & Moyce 1952: the surge front Z(T) of a collapsing water column (a x 2a) within 5 % of
+// the experiment for 1 <= T <= 3.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "tests/validation/validation_support.hpp"
+
+namespace mesosph::validation {
+namespace {
+
+TEST(DamBreak, FrontFollowsMartinAndMoyce1952) {
+  const auto out = run_case_file<2>("validation/dam_break.toml");
+  ASSERT_EQ(out.result.status, "completed");
+  std::vector<double> t_series, z_series;
+  for (const auto& m : out.rows) {
+    t_series.push_back(m.T);
+    z_series.push_back(m.Z);
+  }
+  ASSERT_GT(t_series.back(), 3.0);
+  int compared = 0;
+  for (const auto& row : read_reference_csv("martin_moyce1952_front.csv")) {
+    const double t = row[0], z_ref = row[1];
+    if (t < 1.0 || t > 3.0) continue;
+    const double z = interpolate(t_series, z_series, t);
+    std::printf("T = %.2f  Z = %.3f  Martin & Moyce %.3f  (%+.1f %%)\n", t, z, z_ref,
+                100.0 * (z - z_ref) / z_ref);
+    EXPECT_NEAR(z, z_ref, 0.05 * z_ref) << "T = " << t;
+    ++compared;
+  }
+  EXPECT_GE(compared, 8);
+}
+
+}  // namespace
+}  // namespace mesosph::validation
