@@ -1,0 +1,45 @@
+#include "viz/atomic_file.hpp"
+
+#include <unistd.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace mesosph::viz {
+namespace {
+
+// Hidden, unique per process, and with the final extension last so writers that append a default
+// extension leave it alone.
+std::filesystem::path temporary_sibling(const std::filesystem::path& file) {
+  // Appended piecewise: GCC 12 at -O3 reports a false -Wrestrict for chained operator+ here.
+  std::string name = ".";
+  name += file.stem().string();
+  name += ".tmp";
+  name += std::to_string(getpid());
+  name += file.extension().string();
+  return file.parent_path() / name;
+}
+
+}  // namespace
+
+void write_file_atomically(const std::filesystem::path& file,
+                           const std::function<void(const std::filesystem::path&)>& write_to) {
+  const auto temporary = temporary_sibling(file);
+  const auto dir = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+  // Checked first so the caller gets this reason instead of a writer's misleading one.
+  if (!std::filesystem::is_directory(dir))
+    throw std::runtime_error("cannot write " + file.string() + ": directory " + dir.string() +
+                             " does not exist");
+  try {
+    write_to(temporary);
+    std::filesystem::rename(temporary, file);
+  } catch (const std::exception& error) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    const std::string reason = error.what();
+    if (reason.find(file.string()) != std::string::npos) throw;
+    throw std::runtime_error("cannot write " + file.string() + ": " + reason);
+  }
+}
+
+}  // namespace mesosph::viz

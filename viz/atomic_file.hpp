@@ -1,0 +1,14 @@
+#pragma once
+// Nothing half-written: a file is produced under a temporary name in its own directory (so the
+// rename stays on one file system) and renamed over the final name only once complete.
+#include <filesystem>
+#include <functional>
+
+namespace mesosph::viz {
+
+// Calls write_to(temporary) and renames the temporary to `file`. If write_to throws, or the rename
+// fails, the temporary is removed and std::runtime_error naming `file` is thrown.
+void write_file_atomically(const std::filesystem::path& file,
+                           const std::function<void(const std::filesystem::path&)>& write_to);
+
+}  // namespace mesosph::viz

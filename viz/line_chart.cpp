@@ -1,0 +1,156 @@
+#include "viz/line_chart.hpp"
+
+#include <vtkAxis.h>
+#include <vtkBrush.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkContextScene.h>
+#include <vtkContextView.h>
+#include <vtkDoubleArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkRenderer.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "viz/osmesa_render_context.hpp"
+#include "viz/text_font.hpp"
+
+namespace mesosph::viz {
+namespace {
+
+// Font sizes in points for a 1200 px wide figure; scaled with the width so figures of any size
+// keep their proportions.
+struct FontSizes {
+  int title, axis_title, tick_label, legend;
+};
+
+FontSizes font_sizes_for(int width) {
+  const double scale = std::clamp(width / 1200.0, 0.5, 4.0);
+  const auto size = [scale](double points) { return static_cast<int>(points * scale + 0.5); };
+  return {size(22), size(20), size(17), size(17)};
+}
+
+void style_text(vtkTextProperty* text, int size, bool bold = false) {
+  use_dejavu_sans(text);
+  text->SetFontSize(size);
+  text->SetColor(0.0, 0.0, 0.0);
+  text->SetBold(bold);
+  text->SetItalic(false);
+  text->SetShadow(false);
+}
+
+void style_axis(vtkAxis* axis, const std::string& title, const FontSizes& fonts) {
+  axis->SetTitle(title);
+  style_text(axis->GetTitleProperties(), fonts.axis_title);
+  style_text(axis->GetLabelProperties(), fonts.tick_label);
+  axis->GetPen()->SetColor(0, 0, 0, 255);
+  axis->GetPen()->SetWidth(1.5f);
+  axis->GetGridPen()->SetColor(220, 220, 220, 255);
+  axis->SetGridVisible(true);
+}
+
+void check_series(const ChartPanel& panel, const LineSeries& series,
+                  const std::filesystem::path& file) {
+  const std::string which = "series '" + series.label + "' of panel '" + panel.title + "'";
+  if (series.x.size() != series.y.size())
+    throw std::runtime_error("cannot write " + file.string() + ": " + which + " has " +
+                             std::to_string(series.x.size()) + " x values but " +
+                             std::to_string(series.y.size()) + " y values");
+  if (series.x.empty())
+    throw std::runtime_error("cannot write " + file.string() + ": " + which + " is empty");
+}
+
+vtkSmartPointer<vtkTable> series_table(const LineSeries& series) {
+  vtkNew<vtkDoubleArray> x;
+  x->SetName("x");
+  vtkNew<vtkDoubleArray> y;
+  y->SetName(series.label.empty() ? "y" : series.label.c_str());
+  x->SetNumberOfValues(static_cast<vtkIdType>(series.x.size()));
+  y->SetNumberOfValues(static_cast<vtkIdType>(series.y.size()));
+  std::copy(series.x.begin(), series.x.end(), x->GetPointer(0));
+  std::copy(series.y.begin(), series.y.end(), y->GetPointer(0));
+  auto table = vtkSmartPointer<vtkTable>::New();
+  table->AddColumn(x);
+  table->AddColumn(y);
+  return table;
+}
+
+void add_panel(vtkContextScene* scene, const ChartPanel& panel, const vtkRectf& area,
+               const FontSizes& fonts) {
+  vtkNew<vtkChartXY> chart;
+  chart->SetAutoSize(false);
+  chart->SetSize(area);
+  // Room beside the hidden top and right axes for the end tick labels, which VTK centres on the
+  // axis ends.
+  chart->SetHiddenAxisBorder(static_cast<int>(fonts.tick_label * 2));
+  chart->SetTitle(panel.title);
+  style_text(chart->GetTitleProperties(), fonts.title, true);
+  style_axis(chart->GetAxis(vtkAxis::BOTTOM), panel.x_label, fonts);
+  style_axis(chart->GetAxis(vtkAxis::LEFT), panel.y_label, fonts);
+
+  for (const auto& series : panel.series) {
+    vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+    line->SetInputData(series_table(series), 0, 1);
+    line->SetColor(series.rgb[0], series.rgb[1], series.rgb[2], 255);
+    line->SetWidth(2.5f);
+    line->SetLabel(series.label);
+  }
+
+  const bool legend = panel.series.size() > 1;
+  chart->SetShowLegend(legend);
+  if (legend) {
+    vtkChartLegend* key = chart->GetLegend();
+    style_text(key->GetLabelProperties(), fonts.legend);
+    key->GetLabelProperties()->SetJustificationToLeft();
+    key->GetBrush()->SetColor(255, 255, 255, 230);
+    key->GetPen()->SetColor(128, 128, 128, 255);
+    key->SetInline(true);
+    key->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+    key->SetVerticalAlignment(vtkChartLegend::TOP);
+  }
+  scene->AddItem(chart);
+}
+
+}  // namespace
+
+void write_line_charts_png(const std::vector<ChartPanel>& panels, const std::filesystem::path& file,
+                           int width, int height) {
+  try {
+    if (panels.empty()) throw std::runtime_error("no panels to draw");
+    if (width < 64 || height < 64 || height / static_cast<int>(panels.size()) < 64)
+      throw std::runtime_error("image of " + std::to_string(width) + "x" + std::to_string(height) +
+                               " is too small for " + std::to_string(panels.size()) + " panel(s)");
+    for (const auto& panel : panels)
+      for (const auto& series : panel.series) check_series(panel, series, file);
+
+    OsmesaRenderContext context(width, height);
+    vtkNew<vtkContextView> view;
+    // The view's own window would open an X display; it must be replaced before the first Render.
+    view->SetRenderWindow(context.window());
+    view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+    const FontSizes fonts = font_sizes_for(width);
+
+    // Panel 0 on top; the scene's origin is the bottom-left corner.
+    const float panel_height = static_cast<float>(height) / static_cast<float>(panels.size());
+    for (std::size_t i = 0; i < panels.size(); ++i) {
+      const float bottom = static_cast<float>(height) - static_cast<float>(i + 1) * panel_height;
+      add_panel(view->GetScene(), panels[i],
+                vtkRectf(0.0f, bottom, static_cast<float>(width), panel_height), fonts);
+    }
+    context.render();
+    context.write_png(file);
+  } catch (const std::exception& error) {
+    const std::string reason = error.what();
+    if (reason.find(file.string()) != std::string::npos) throw;
+    throw std::runtime_error("cannot write " + file.string() + ": " + reason);
+  }
+}
+
+}  // namespace mesosph::viz
