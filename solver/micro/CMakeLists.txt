@@ -10,5 +10,20 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/mesostructure_kernel.cpp
                             COMPILE_OPTIONS "-fno-trapping-math;-funroll-loops")
 if(MESOSPH_VEC_REPORT)
   set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/mesostructure_kernel.cpp APPEND PROPERTY
-               COMPILE_OPTIONS "-fopt-info-vec-optimized;-fopt-info-vec-missed=${CMAKE_BINARY_DIR}/mesostructure_kernel.vec.txt")
+               COMPILE_OPTIONS "-fopt-info-vec-optimized")
+  # Expected: "loop vectorized using 64 byte vectors" at the two orientation loops of
+  # advance_all (lines of `for (int m = 0; m < stride; ++m)`); for the reasons of a failure,
+  # rebuild the file by hand with -fopt-info-vec-missed.
+endif()
+
+# Vectorisation is checked, not assumed: `cmake --build <dir> --target mesosph_micro_vec_check`
+# counts the AVX-512 instructions in the kernel object (about 4700 when the orientation loops
+# vectorise with -march=native on an AVX-512 machine, a handful when they silently stay scalar).
+find_program(MESOSPH_OBJDUMP objdump)
+if(MESOSPH_OBJDUMP)
+  add_custom_target(mesosph_micro_vec_check
+    COMMAND sh -c "n=$(${MESOSPH_OBJDUMP} -d \"$1\" | grep -c '%zmm'); echo \"mesostructure_kernel: $n zmm instructions\"; test \"$n\" -gt 1000"
+            sh "$<FILTER:$<TARGET_OBJECTS:mesosph_micro>,INCLUDE,mesostructure_kernel>"
+    DEPENDS mesosph_micro
+    VERBATIM)
 endif()

@@ -38,10 +38,11 @@ namespace {
 
 template <int Dim>
 int add_wall(sph::Scene<Dim>& scene, const std::string& name, sph::Vec<Dim> normal,
-             sph::WallFriction friction, double mu) {
+             sph::Vec<Dim> origin, sph::WallFriction friction, double mu) {
   sph::Wall<Dim> w;
   w.name = name;
   w.normal = normal;
+  w.origin = origin;
   w.friction = friction;
   w.friction_coefficient = mu;
   scene.walls.push_back(w);
@@ -138,25 +139,25 @@ BuiltScene<Dim> build_scene(const CaseConfig& config) {
   if (config.floor.condition == FloorCondition::no_slip) floor_law = sph::WallFriction::no_slip;
   if (config.floor.condition == FloorCondition::coulomb && config.floor.friction > 0.0)
     floor_law = sph::WallFriction::coulomb;
-  const int floor = add_wall(scene, "floor", vec(0, 1, 0), floor_law, config.floor.friction);
+  const int floor = add_wall(scene, "floor", vec(0, 1, 0), vec(0, 0, 0), floor_law, config.floor.friction);
   fill_wall_box(scene, floor, vec(x_lo, -t, 0), vec(x_hi, 0, width), dx);
   if (g.back_wall) {
-    const int w = add_wall(scene, "back_wall", vec(1, 0, 0), sph::WallFriction::frictionless, 0.0);
+    const int w = add_wall(scene, "back_wall", vec(1, 0, 0), vec(0, 0, 0), sph::WallFriction::frictionless, 0.0);
     fill_wall_box(scene, w, vec(-t, 0, 0), vec(0, top, width), dx);
   }
   if (g.right_wall) {
-    const int w = add_wall(scene, "right_wall", vec(-1, 0, 0), sph::WallFriction::frictionless, 0.0);
+    const int w = add_wall(scene, "right_wall", vec(-1, 0, 0), vec(g.tank_length, 0, 0), sph::WallFriction::frictionless, 0.0);
     fill_wall_box(scene, w, vec(g.tank_length, 0, 0), vec(g.tank_length + t, top, width), dx);
   }
   if (g.gate != GateMode::none) {
     const double x0 = g.column_offset + nx * dx;
-    built.gate_wall = add_wall(scene, "gate", vec(-1, 0, 0), sph::WallFriction::frictionless, 0.0);
+    built.gate_wall = add_wall(scene, "gate", vec(-1, 0, 0), vec(x0, 0, 0), sph::WallFriction::frictionless, 0.0);
     fill_wall_box(scene, built.gate_wall, vec(x0, 0, 0), vec(x0 + t, height + t, width), dx);
   }
   if constexpr (Dim == 3) {
-    const int front = add_wall(scene, "side_wall_front", vec(0, 0, 1), sph::WallFriction::frictionless, 0.0);
+    const int front = add_wall(scene, "side_wall_front", vec(0, 0, 1), vec(0, 0, 0), sph::WallFriction::frictionless, 0.0);
     fill_wall_box(scene, front, vec(x_lo, -t, -t), vec(x_hi, top, 0), dx);
-    const int back = add_wall(scene, "side_wall_back", vec(0, 0, -1), sph::WallFriction::frictionless, 0.0);
+    const int back = add_wall(scene, "side_wall_back", vec(0, 0, -1), vec(0, 0, width), sph::WallFriction::frictionless, 0.0);
     fill_wall_box(scene, back, vec(x_lo, -t, width), vec(x_hi, top, width + t), dx);
   }
   scene.wall_particles.volume = volume;

@@ -23,8 +23,6 @@ struct ParticleSet {
   // Spatial velocity gradient L = grad v, and the deformation gradient F (dF/dt = L F).
   std::vector<Mat<Dim>> velocity_gradient;
   std::vector<Mat<Dim>> deformation_gradient;
-  // Normal force per unit mass pushing the particle off the Coulomb floor (for friction).
-  std::vector<double> floor_normal_acceleration;
   std::vector<std::int64_t> id;
   std::vector<std::int32_t> material_id;
 
@@ -41,7 +39,6 @@ struct ParticleSet {
     stress.resize(n, Mat3::Zero());
     velocity_gradient.resize(n, Mat<Dim>::Zero());
     deformation_gradient.resize(n, Mat<Dim>::Identity());
-    floor_normal_acceleration.resize(n, 0.0);
     id.resize(n, 0);
     material_id.resize(n, 0);
   }

@@ -139,7 +139,7 @@ void Simulation<Dim>::extrapolate_wall_state(bool velocity_only) {
     const Vec<Dim> xw = w.position[k];
     double sum_w = 0.0;
     Mat3 sum_stress = Mat3::Zero();
-    Vec<Dim> sum_rho_r = Vec<Dim>::Zero();
+    double sum_hydrostatic = 0.0;
     Vec<Dim> sum_velocity = Vec<Dim>::Zero();
     material_cells_.for_each_within(xw, radius, [&](std::uint32_t j, const Vec<Dim>& xj) {
       const double wij = kernel_.value((xw - xj).norm());
@@ -147,14 +147,15 @@ void Simulation<Dim>::extrapolate_wall_state(bool velocity_only) {
       sum_velocity += wij * p.velocity[j];
       if (velocity_only) return;
       sum_stress += wij * p.stress[j];
-      sum_rho_r += (wij * p.density[j]) * (xw - xj);
+      // Adami et al. 2012, Eq. 27 (static walls): the stress grows into the wall as rho g . r.
+      sum_hydrostatic += wij * p.density[j] * scene_.gravity.dot(xw - xj);
     });
     if (sum_w <= 0.0) {
       w.wetted[k] = 0;
       continue;
     }
-    w.wetted[k] = 1;
     const Wall<Dim>& wall = scene_.walls[w.wall[k]];
+    w.wetted[k] = 1;
     const Vec<Dim> v = sum_velocity / sum_w;
     const bool no_slip = wall.friction == WallFriction::no_slip;
     // Free slip mirrors the normal velocity relative to the wall and keeps the tangential one;
@@ -162,8 +163,7 @@ void Simulation<Dim>::extrapolate_wall_state(bool velocity_only) {
     w.velocity[k] = no_slip ? Vec<Dim>(2.0 * wall.velocity - v)
                             : Vec<Dim>(v - 2.0 * (v - wall.velocity).dot(wall.normal) * wall.normal);
     if (velocity_only) continue;
-    // Adami et al. 2012, Eq. 27: hydrostatic correction for gravity (walls here do not accelerate).
-    const double correction = scene_.gravity.dot(sum_rho_r) / sum_w;
+    const double correction = sum_hydrostatic / sum_w;
     const Mat3 extrapolated = sum_stress / sum_w - correction * Mat3::Identity();
     // Free slip mirrors the stress across the wall plane: the shear traction on the wall vanishes.
     Vec<3> n3 = Vec<3>::Zero();
@@ -217,19 +217,14 @@ void Simulation<Dim>::compute_accelerations() {
       acceleration += pair(xj, p.velocity[j], p.mass[j], p.density[j], stress_block_[j],
                            sound_speed_[j]);
     });
-    double floor_normal = 0.0;
     wall_cells_.for_each_within(xi, radius, [&](std::uint32_t a, const Vec<Dim>& xj) {
       const std::uint32_t k = active_wall_index_[a];
       if (!w.wetted[k]) return;
       const double rho_w = w.density[k];
       const Mat<Dim> sigma_w = w.stress[k].template topLeftCorner<Dim, Dim>();
-      const Vec<Dim> f = pair(xj, w.velocity[k], rho_w * wall_volume, rho_w, sigma_w, c_i);
-      acceleration += f;
-      const Wall<Dim>& wall = scene_.walls[w.wall[k]];
-      if (wall.friction == WallFriction::coulomb) floor_normal += f.dot(wall.normal);
+      acceleration += pair(xj, w.velocity[k], rho_w * wall_volume, rho_w, sigma_w, c_i);
     });
     p.acceleration[i] = acceleration + scene_.gravity;
-    p.floor_normal_acceleration[i] = floor_normal;
   }
 }
 
@@ -273,31 +268,37 @@ void Simulation<Dim>::compute_deformation_rates() {
 
 template <int Dim>
 void Simulation<Dim>::apply_floor_friction(double dt) {
-  // Coulomb's law at the floor: the tangential traction is at most mu times the normal one;
-  // below that limit the particle sticks (its tangential velocity relative to the floor stops).
-  int floor = -1;
-  for (std::size_t k = 0; k < scene_.walls.size(); ++k)
-    if (scene_.walls[k].active && scene_.walls[k].friction == WallFriction::coulomb)
-      floor = static_cast<int>(k);
-  if (floor < 0) return;
-  const Wall<Dim>& wall = scene_.walls[floor];
+  // Coulomb's law on the particles touching a Coulomb wall (centre closer than one spacing): the
+  // normal force is their normal stress times their face area, N = -n.sigma.n dx^(Dim-1), and the
+  // tangential force is at most mu N; below that limit the particle sticks (its tangential
+  // velocity relative to the wall stops). The particle's own stress is smooth, unlike the one-sided
+  // kernel sum of the wall's push, which swings with every elastic wave.
   auto& p = scene_.particles;
-  const Vec<Dim> nrm = wall.normal;
-  const double mu = wall.friction_coefficient;
+  const double dx = scene_.sph.spacing;
+  const double face = std::pow(dx, Dim - 1);
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+  for (const Wall<Dim>& wall : scene_.walls) {
+    if (!wall.active || wall.friction != WallFriction::coulomb) continue;
+    const Vec<Dim> nrm = wall.normal;
+    Vec<3> n3 = Vec<3>::Zero();
+    n3.template head<Dim>() = nrm;
+    const double mu = wall.friction_coefficient;
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const double normal = p.floor_normal_acceleration[i];
-    if (normal <= 0.0) continue;
-    const Vec<Dim> v_rel = p.velocity[i] - wall.velocity;
-    const Vec<Dim> a = p.acceleration[i];
-    const Vec<Dim> trial = (v_rel - v_rel.dot(nrm) * nrm) + dt * (a - a.dot(nrm) * nrm);
-    const double trial_speed = trial.norm();
-    const double limit = mu * normal * dt;  // largest tangential velocity change friction allows
-    if (trial_speed <= limit) {
-      p.acceleration[i] -= trial / dt;
-    } else {
-      p.acceleration[i] -= (mu * normal / trial_speed) * trial;
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      const double distance = (p.position[i] - wall.origin).dot(nrm);
+      if (distance > dx) continue;
+      const double normal_force = -n3.dot(p.stress[i] * n3) * face;
+      if (normal_force <= 0.0) continue;
+      const Vec<Dim> v_rel = p.velocity[i] - wall.velocity;
+      const Vec<Dim> a = p.acceleration[i];
+      const Vec<Dim> trial = (v_rel - v_rel.dot(nrm) * nrm) + dt * (a - a.dot(nrm) * nrm);
+      const double trial_speed = trial.norm();
+      const double limit = mu * normal_force / p.mass[i];  // largest friction deceleration
+      if (trial_speed <= limit * dt) {
+        p.acceleration[i] -= trial / dt;
+      } else {
+        p.acceleration[i] -= (limit / trial_speed) * trial;
+      }
     }
   }
 }

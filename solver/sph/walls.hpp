@@ -1,8 +1,9 @@
 #pragma once
 // Dummy wall particles (Adami, Hu & Adams 2012, extended to the full stress tensor): layers of fixed
 // particles behind each wall whose stress and velocity are extrapolated from the material each step.
-// Every wall is free-slip in the SPH sums (its stress is mirrored, so it carries no shear traction);
-// a Coulomb wall adds a friction force limited by mu times the normal force it exerts.
+// Every wall but a no-slip one is free-slip in the SPH sums (its stress is mirrored, so it carries
+// no shear traction); a Coulomb wall adds, on the layer of particles touching it, a friction force
+// limited by mu times the normal force their stress exerts on it.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@ template <int Dim>
 struct Wall {
   std::string name;          // "floor", "back_wall", "gate", "right_wall", "side_wall_front", ...
   Vec<Dim> normal;           // unit normal pointing into the material
+  Vec<Dim> origin = Vec<Dim>::Zero();  // a point of the wall's surface plane
   WallFriction friction = WallFriction::frictionless;
   double friction_coefficient = 0.0;  // mu, Coulomb walls only
   Vec<Dim> velocity = Vec<Dim>::Zero();  // current velocity (the gate moves once released)

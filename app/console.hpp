@@ -1,0 +1,30 @@
+#pragma once
+// What a run tells its user: log lines (also kept for log.txt) and, on a terminal, a progress bar
+// with simulated time, steps, speed and ETA. Off a terminal the bar becomes a plain line every 10 %.
+#include <chrono>
+#include <string>
+
+namespace mesosph::app {
+
+class Console {
+ public:
+  Console();
+  // A line for the terminal and the log.
+  void line(const std::string& text);
+  // Redraws the bar; `fraction` in [0, 1], `label` says what is advancing.
+  void progress(double fraction, const std::string& label);
+  void end_progress();
+  const std::string& log() const { return log_; }
+
+ private:
+  bool tty_;
+  bool bar_visible_ = false;
+  int last_decile_ = -1;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_draw_;
+  std::string log_;
+};
+
+std::string format_duration(double seconds);
+
+}  // namespace mesosph::app

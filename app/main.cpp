@@ -1,0 +1,35 @@
+// mesosph: multi-scale (SPH + 3D-H) granular column collapse, headless.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "app/cmd_bench_sph.hpp"
+#include "app/cmd_run.hpp"
+#include "app/command_status.hpp"
+#include "app/exit_codes.hpp"
+
+namespace mesosph::app {
+void register_element_command(CLI::App& app);
+void register_bench_micro(CLI::App& bench);
+}  // namespace mesosph::app
+
+int main(int argc, char** argv) {
+  using namespace mesosph::app;
+  CLI::App app{"mesosph " MESOSPH_VERSION
+               ": granular column collapse with SPH and the 3D-H micromechanical model"};
+  app.set_version_flag("--version", "mesosph " MESOSPH_VERSION);
+  app.require_subcommand(1);
+  register_run_command(app);
+  register_element_command(app);
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks: throughput of the solver's parts");
+  bench->require_subcommand(1);
+  register_bench_sph(*bench);
+  register_bench_micro(*bench);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitBadInput;
+  }
+  return command_exit_code();
+}

@@ -1,0 +1,81 @@
+#include "app/particle_output.hpp"
+
+#include <cmath>
+
+#ifdef MESOSPH_HAVE_VIZ
+#include "viz/particle_writer.hpp"
+#endif
+
+namespace mesosph::app {
+
+#ifdef MESOSPH_HAVE_VIZ
+namespace {
+
+template <int Dim>
+class ParticleWriter final : public scenario::RunObserver<Dim> {
+ public:
+  explicit ParticleWriter(const std::filesystem::path& dir) : writer_(dir, "particles") {}
+
+  void on_output(const sph::Simulation<Dim>& sim, const scenario::ColumnMetrics& m) override {
+    const auto& p = sim.scene().particles;
+    const std::size_t n = p.size();
+    viz::PointCloud cloud;
+    cloud.xyz.assign(3 * n, 0.0);
+    cloud.arrays.reserve(9);  // the references below must stay valid
+    auto field = [&](const char* name, int components, viz::ArrayType type) -> std::vector<double>& {
+      cloud.arrays.push_back({name, components, type, std::vector<double>(n * components, 0.0)});
+      return cloud.arrays.back().values;
+    };
+    auto& velocity = field("velocity", 3, viz::ArrayType::Float32);
+    auto& displacement = field("displacement", 3, viz::ArrayType::Float32);
+    auto& stress = field("stress", 9, viz::ArrayType::Float32);
+    auto& pressure = field("pressure", 1, viz::ArrayType::Float32);
+    auto& deviatoric = field("deviatoric_stress", 9, viz::ArrayType::Float32);
+    auto& q = field("q", 1, viz::ArrayType::Float32);
+    auto& density = field("density", 1, viz::ArrayType::Float32);
+    auto& id = field("particle_id", 1, viz::ArrayType::Int64);
+    auto& material = field("material_id", 1, viz::ArrayType::Int32);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int d = 0; d < Dim; ++d) {
+        cloud.xyz[3 * i + d] = p.position[i][d];
+        velocity[3 * i + d] = p.velocity[i][d];
+        displacement[3 * i + d] = p.position[i][d] - p.initial_position[i][d];
+      }
+      const sph::Mat3& s = p.stress[i];
+      const double mean = s.trace() / 3.0;
+      const sph::Mat3 dev = s - mean * sph::Mat3::Identity();
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+          stress[9 * i + 3 * a + b] = s(a, b);
+          deviatoric[9 * i + 3 * a + b] = dev(a, b);
+        }
+      pressure[i] = -mean;
+      q[i] = std::sqrt(1.5 * dev.squaredNorm());
+      density[i] = p.density[i];
+      id[i] = static_cast<double>(p.id[i]);
+      material[i] = p.material_id[i];
+    }
+    writer_.write(m.t, cloud);
+  }
+
+ private:
+  viz::PvdSeriesWriter writer_;
+};
+
+}  // namespace
+
+template <int Dim>
+std::unique_ptr<scenario::RunObserver<Dim>> make_particle_writer(const std::filesystem::path& dir) {
+  return std::make_unique<ParticleWriter<Dim>>(dir);
+}
+#else
+template <int Dim>
+std::unique_ptr<scenario::RunObserver<Dim>> make_particle_writer(const std::filesystem::path&) {
+  return nullptr;  // built without VTK: no .vtp output
+}
+#endif
+
+template std::unique_ptr<scenario::RunObserver<2>> make_particle_writer<2>(const std::filesystem::path&);
+template std::unique_ptr<scenario::RunObserver<3>> make_particle_writer<3>(const std::filesystem::path&);
+
+}  // namespace mesosph::app

@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# The main job: install, build, and run the default case into out/main.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+bash scripts/build.sh release
+./build/release/app/mesosph run cases/validation/dam_break.toml --out out/main
