@@ -1,0 +1,59 @@
+#pragma once
+// Capillary bridges at low water content (Eqs. 27-35), with the corrections of hmodel.md
+// section 12: Eq. 32's argument is (V_w* - 4 V_v*) / 8, and the no-contact condition between
+// vertical and inclined bridges is beta_v < pi - alpha - beta_i.
+// Capillary forces enter Love-Weber only (Eq. 34), never the hexagon equations.
+
+#include "solver/micro/parameters.hpp"
+
+namespace mesosph::micro {
+
+inline constexpr double water_surface_tension = 0.073;     // N/m, air-water at 20 C (Eq. 22)
+inline constexpr double solid_to_water_unit_weight = 2.4;  // gamma_s / gamma_w (Eq. 28)
+
+// Eq. 27: dimensionless capillary force F* = F_c / (gamma r) between two touching grains of
+// radius r for a bridge of dimensionless volume V* = V / r^3.
+double capillary_force_star(double bridge_volume_star);
+// Eq. 27: half-filling angle beta (degrees) of that bridge.
+double half_filling_angle_deg(double bridge_volume_star);
+// Inverse of half_filling_angle_deg.
+double bridge_volume_for_angle_deg(double beta_deg);
+// V* where the quartic of Eq. 27 has its minimum (about 1.85): the end of its decreasing branch.
+double capillary_force_fit_limit();
+// Eq. 28: water volume per meso-structure, V_w* = w_c V_s* gamma_s / gamma_w, V_s* = 40 pi / 3.
+double mesostructure_water_volume_star(double water_content);
+
+struct CapillarySplit {
+  double inclined_volume_star = 0.0;   // V_i*, each of the 8 inclined bridges
+  double vertical_volume_star = 0.0;   // V_v*, each of the 4 vertical bridges
+  double unbridged_volume_star = 0.0;  // water that fits in no bridge (both limits reached)
+  double beta_inclined_deg = 0.0, beta_vertical_deg = 0.0;
+  bool inclined_limited = false;  // inclined bridges at their coalescence limit (Eq. 33, first)
+  bool vertical_limited = false;  // vertical bridges at theirs (Eq. 33, second, corrected)
+  double inclined_force_star = 0.0, vertical_force_star = 0.0;  // F* per bridge
+};
+
+// Eqs. 29-33: the energy minimum V_i* = V_v* = V_w*/12 unless inclined bridges would touch; then
+// V_i* is reduced to its limit and the rest goes to the vertical bridges (up to their own limit).
+// alpha = (alpha1 + alpha2) / 2 and d = 2r (Eq. 30).
+CapillarySplit split_capillary_water(double water_volume_star, double alpha, CapillaryFit fit);
+
+// Attractive bridge forces of a meso-structure in the model's units (Pa r^2, r = 1), i.e.
+// F* gamma / r with r the physical grain radius. Positive magnitudes.
+class CapillaryModel {
+ public:
+  explicit CapillaryModel(const MicroParameters& parameters);
+  struct Forces {
+    double inclined = 0.0, vertical = 0.0;                          // Pa r^2
+    double inclined_rupture_gap = 0.0, vertical_rupture_gap = 0.0;  // r: V*^(1/3)
+  };
+  Forces bridge_forces(double alpha_mean) const;
+  double water_volume_star() const { return water_volume_star_; }
+
+ private:
+  double water_volume_star_ = 0.0;
+  double force_unit_ = 0.0;  // gamma / r (Pa)
+  CapillaryFit fit_ = CapillaryFit::clamp_at_minimum;
+};
+
+}  // namespace mesosph::micro

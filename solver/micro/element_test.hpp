@@ -1,0 +1,59 @@
+#pragma once
+// Element tests of one RVE: isotropic compression (with extension and recompression), drained
+// triaxial compression (lateral stress held by mixed control), oedometric compression and simple
+// shear under constant normal stress. Axis z is the axial / normal direction.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "solver/micro/parameters.hpp"
+
+namespace mesosph::micro {
+
+enum class ElementTestKind { isotropic, triaxial, oedometer, shear };
+ElementTestKind parse_element_test(const std::string& name);  // throws std::invalid_argument
+const char* to_string(ElementTestKind kind);
+
+struct ElementTestOptions {
+  ElementTestKind kind = ElementTestKind::triaxial;
+  MicroParameters micro;
+  double p0 = 1e5;             // Pa, confining pressure (isotropic: target of the compression)
+  double final_strain = 0.10;  // axial strain (triaxial, oedometer) or shear strain gamma (shear)
+  double strain_step = 1e-4;   // per recorded step
+  int orientations = 1000;     // approximate count of the orientation quadrature
+  std::uint64_t seed = 1;      // psi jitter
+  double stress_tolerance = 1e-3;  // mixed control: allowed |sigma - target| / p0
+};
+
+// Throws std::invalid_argument naming the option (element.p0, element.strain, ...).
+void validate(const ElementTestOptions& options);
+
+// One row of element.csv. Scalars follow the soil-mechanics convention (compression-positive):
+// axial_strain, volumetric_strain (contraction > 0), p, q. `stress` is the tension-positive
+// continuum stress.
+struct ElementRecord {
+  double axial_strain = 0.0;
+  double volumetric_strain = 0.0;
+  double p = 0.0, q = 0.0, q_over_p = 0.0;
+  Eigen::Matrix3d stress = Eigen::Matrix3d::Zero();
+  double active_fraction = 0.0;
+  double control_residual = 0.0;  // Pa, mixed-control error of that step
+};
+
+struct ElementResult {
+  std::vector<ElementRecord> records;
+  int orientations = 0;
+  double peak_q_over_p = 0.0;
+  double axial_strain_at_peak = 0.0;
+  double phi_peak_deg = 0.0;          // triaxial compression: sin(phi) = 3 M / (6 + M)
+  double bulk_modulus = 0.0;          // Pa, secant p0 / eps_v of the isotropic confinement
+  double max_control_residual = 0.0;  // Pa
+  long rve_updates = 0;               // RVE updates spent, mixed-control trials included
+  double wall_time_s = 0.0;
+};
+
+ElementResult run_element_test(const ElementTestOptions& options);
+
+}  // namespace mesosph::micro

@@ -1,0 +1,53 @@
+#pragma once
+// The 10-grain meso-structure: two hexagons sharing the apex grains (hmodel.md section 2),
+// strain localisation (Eq. 7), Love-Weber (Eq. 20), volume (hmodel.md section 7) and the
+// vectorised loop over all meso-structures of one RVE.
+
+#include <array>
+
+#include "solver/micro/hexagon.hpp"
+#include "solver/micro/orientations.hpp"
+
+namespace mesosph::micro {
+
+struct MesoConstants {
+  HexagonConstants hexagon;
+  double label_per_mesostructure = 1.0;  // 1: per meso-structure, 0: per hexagon (FailureLabel)
+  double volume_polyhedron = 1.0;        // 1: polyhedron, 0: box (MesoVolume); exactly 0 or 1
+  bool recreate_open_hexagons = false;   // Reactivation::recreate_from_lengths
+  double volume_scale = 1.0;             // multiplies V~ (a check: 2 V~ must halve the stress)
+};
+
+// Weighted sums over the orientations (Eqs. 17-18 numerator and denominator), compression-positive:
+// sum_m w_m P_m^T (V~ sigma~)_m P_m as (xx, yy, zz, xy, xz, yz), sum_m w_m V~_m, and the weighted
+// share of contributing meso-structures.
+struct MesoSums {
+  std::array<double, 6> virial{};
+  double volume = 0.0;
+  double active = 0.0;
+};
+
+// Volume of the virgin meso-structure (d = 2r, alpha1 = alpha2 = alpha0), r^3:
+// (16/3) sin^2(alpha0) (3 + 2 cos(alpha0)) for the polyhedron.
+double virgin_volume(double alpha0, double volume_polyhedron);
+
+// One sub-step for every meso-structure of an RVE (fields: see RveState, field-major, `stride`).
+// strain_compression: compression-positive strain increment (xx, yy, zz, xy, xz, yz), tensor
+// components. If `sums` is not null, the stress sums after the step are written there.
+// This is the hot loop; it lives in mesostructure_kernel.cpp (compiled for vectorisation).
+void advance_mesostructures(const OrientationSet& orientations, double* fields, int stride,
+                            const std::array<double, 6>& strain_compression,
+                            const MesoConstants& constants, MesoSums* sums);
+
+// Love-Weber read-out of one meso-structure from its fields (scalar; same arithmetic as the
+// kernel's assembly). Outputs are compression-positive, local frame.
+struct MesoVirial {
+  double nn = 0.0, tt = 0.0, ww = 0.0;    // V~ sigma~ (Pa r^3)
+  double volume = 0.0;                    // V~ (r^3)
+  double weight_a = 0.0, weight_b = 0.0;  // 0/1 factors of each hexagon's terms in Eq. 17
+  HexagonForces a{}, b{};
+};
+MesoVirial mesostructure_virial(const double* fields, int stride, int m,
+                                const MesoConstants& constants);
+
+}  // namespace mesosph::micro

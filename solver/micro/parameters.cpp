@@ -1,0 +1,99 @@
+#include "solver/micro/parameters.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+namespace mesosph::micro {
+namespace {
+
+void require_range(const char* key, double value, double low, double high, bool low_open,
+                   bool high_open) {
+  const bool ok = std::isfinite(value) && (low_open ? value > low : value >= low) &&
+                  (high_open ? value < high : value <= high);
+  if (!ok) {
+    std::ostringstream message;
+    message << key << " = " << value << " is out of range: allowed " << (low_open ? "(" : "[")
+            << low << ", " << high << (high_open ? ")" : "]");
+    throw std::invalid_argument(message.str());
+  }
+}
+
+constexpr double pi = std::numbers::pi;
+
+// Angle of the maximum of e0(alpha); found once by golden-section search.
+double alpha_of_max_void_ratio() {
+  double low = 60.0 * pi / 180.0, high = 85.0 * pi / 180.0;
+  const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
+  for (int i = 0; i < 200; ++i) {
+    const double a = high - golden * (high - low), b = low + golden * (high - low);
+    if (void_ratio_of_opening_angle(a) < void_ratio_of_opening_angle(b)) {
+      low = a;
+    } else {
+      high = b;
+    }
+  }
+  return 0.5 * (low + high);
+}
+
+}  // namespace
+
+double void_ratio_of_opening_angle(double alpha) {
+  // Eq. 21: e0 = (2/pi) sin^2(alpha) (3 + 2 cos(alpha)) - 1 (polyhedron volume over 2 grains).
+  const double s = std::sin(alpha);
+  return 2.0 / pi * s * s * (3.0 + 2.0 * std::cos(alpha)) - 1.0;
+}
+
+double max_void_ratio() {
+  return void_ratio_of_opening_angle(alpha_of_max_void_ratio());
+}
+
+double initial_opening_angle(double e0) {
+  const double alpha_max = alpha_of_max_void_ratio();
+  double low = 30.0 * pi / 180.0, high = alpha_max;
+  if (!(e0 > void_ratio_of_opening_angle(low) && e0 < void_ratio_of_opening_angle(high))) {
+    std::ostringstream message;
+    message << "micro.e0 = " << e0 << " is out of range: allowed ("
+            << void_ratio_of_opening_angle(low) << ", " << void_ratio_of_opening_angle(high) << ")";
+    throw std::invalid_argument(message.str());
+  }
+  for (int i = 0; i < 200; ++i) {  // bisection on the monotonic branch
+    const double mid = 0.5 * (low + high);
+    (void_ratio_of_opening_angle(mid) < e0 ? low : high) = mid;
+  }
+  return 0.5 * (low + high);
+}
+
+void validate(const MicroParameters& p) {
+  require_range("micro.kn_over_r", p.kn_over_r, 0.0, 1e13, true, false);
+  require_range("micro.kt_over_kn", p.kt_over_kn, 0.0, 10.0, false, false);
+  // e0 range: alpha0 between 30 deg (lateral grains touch) and the maximum of Eq. 21.
+  require_range("micro.e0", p.e0, std::max(0.0, void_ratio_of_opening_angle(30.0 * pi / 180.0)),
+                max_void_ratio(), true, true);
+  require_range("micro.phi_g_deg", p.phi_g_deg, 0.0, 89.0, false, false);
+  require_range("micro.grain_radius_m", p.grain_radius_m, 0.0, 1.0, true, false);
+  require_range("micro.water_content", p.water_content, 0.0, 0.5, false, false);
+  require_range("micro.max_strain_increment", p.max_strain_increment, 0.0, 1e-2, true, false);
+}
+
+const char* to_string(LateralClosure closure) {
+  return closure == LateralClosure::with_g2 ? "with_g2" : "without_g2";
+}
+const char* to_string(FailureLabel label) {
+  return label == FailureLabel::per_mesostructure ? "per_mesostructure" : "per_hexagon";
+}
+const char* to_string(MesoVolume volume) {
+  return volume == MesoVolume::polyhedron ? "polyhedron" : "box";
+}
+const char* to_string(Reactivation) {
+  return "integrate_open_geometry";
+}
+const char* to_string(CapillaryBridges bridges) {
+  return bridges == CapillaryBridges::until_rupture ? "until_rupture" : "contributing_only";
+}
+const char* to_string(CapillaryFit fit) {
+  return fit == CapillaryFit::clamp_at_minimum ? "clamp_at_minimum" : "raw_polynomial";
+}
+
+}  // namespace mesosph::micro

@@ -1,0 +1,389 @@
+#include "solver/micro/rve.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "solver/micro/mixed_control.hpp"
+
+namespace mesosph::micro {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+constexpr double reference_pressure = 1e5;     // Pa, for the elastic moduli estimate
+constexpr double confinement_step = 1e-6;      // strain per isotropic confinement step
+constexpr double modulus_probe_strain = 1e-7;  // elastic probes, far below sliding (1e-5)
+
+// The sign flip between the continuum (tension-positive) and the H-model (compression-positive).
+std::array<double, 6> to_compression(const Eigen::Matrix3d& tension) {
+  std::array<double, 6> v = to_voigt(tension);
+  for (double& x : v) x = -x;
+  return v;
+}
+Eigen::Matrix3d to_tension(const std::array<double, 6>& compression) {
+  return -from_voigt(compression);
+}
+
+double mean_compression(const RveState& state) {
+  return (state.stress_compression[0] + state.stress_compression[1] + state.stress_compression[2]) /
+         3.0;
+}
+
+}  // namespace
+
+std::array<double, 6> to_voigt(const Eigen::Matrix3d& t) {
+  return {t(0, 0),
+          t(1, 1),
+          t(2, 2),
+          0.5 * (t(0, 1) + t(1, 0)),
+          0.5 * (t(0, 2) + t(2, 0)),
+          0.5 * (t(1, 2) + t(2, 1))};
+}
+
+Eigen::Matrix3d from_voigt(const std::array<double, 6>& v) {
+  Eigen::Matrix3d t;
+  t << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+  return t;
+}
+
+RveModel::RveModel(const MicroParameters& parameters,
+                   std::shared_ptr<const OrientationSet> orientations)
+    : parameters_(parameters), orientations_(std::move(orientations)) {
+  validate(parameters_);
+  if (!orientations_ || orientations_->size() < 1) {
+    throw std::invalid_argument("micro.orientations: an RVE needs at least one orientation");
+  }
+  alpha0_ = micro::initial_opening_angle(parameters_.e0);
+  constants_.hexagon.kn = parameters_.kn_over_r;
+  constants_.hexagon.kt = parameters_.kt_over_kn * parameters_.kn_over_r;
+  constants_.hexagon.tan_phi_g = std::tan(parameters_.phi_g_deg * pi / 180.0);
+  constants_.hexagon.closure_g2 = parameters_.closure == LateralClosure::with_g2 ? 1.0 : 0.0;
+  constants_.hexagon.cos_alpha_min = 0.0;                          // alpha < 90 deg
+  constants_.hexagon.cos_alpha_max = std::cos(30.0 * pi / 180.0);  // alpha > 30 deg
+  constants_.hexagon.det_min = 1e-9;
+  constants_.label_per_mesostructure =
+      parameters_.label == FailureLabel::per_mesostructure ? 1.0 : 0.0;
+  constants_.volume_polyhedron = parameters_.volume == MesoVolume::polyhedron ? 1.0 : 0.0;
+  constants_.recreate_open_hexagons =
+      parameters_.reactivation == Reactivation::recreate_from_lengths;
+  if (parameters_.water_content > 0.0) {
+    capillary_ = std::make_shared<const CapillaryModel>(parameters_);
+  }
+  Frame identity;
+  identity.n = Eigen::Vector3d::UnitX();
+  identity.t = Eigen::Vector3d::UnitY();
+  identity.w = Eigen::Vector3d::UnitZ();
+  single_ = std::make_shared<const OrientationSet>(OrientationSet::from_frames({identity}, {1.0}));
+
+  // Elastic moduli of the confined, fully active RVE by two small probes (bulk on a single
+  // meso-structure, shear on the full orientation set).
+  RveState probe_state = isotropic_state(reference_pressure);
+  {
+    RveModel single_model = *this;
+    single_model.orientations_ = single_;
+    RveState one = single_model.virgin_state();
+    for (int f = 0; f < meso_field_count; ++f) {
+      std::fill_n(one.field(static_cast<MesoField>(f)), one.stride,
+                  probe_state.field(static_cast<MesoField>(f))[0]);
+    }
+    single_model.refresh(one);
+    const double p_before = mean_compression(one);
+    single_model.substeps(
+        one, {modulus_probe_strain, modulus_probe_strain, modulus_probe_strain, 0, 0, 0}, 1);
+    moduli_.bulk = (mean_compression(one) - p_before) / (3.0 * modulus_probe_strain);
+  }
+  const std::array<double, 6> before = probe_state.stress_compression;
+  // Compression-positive deviatoric probe: shorten z, extend x and y (volume-preserving).
+  substeps(
+      probe_state,
+      {-0.5 * modulus_probe_strain, -0.5 * modulus_probe_strain, modulus_probe_strain, 0, 0, 0}, 1);
+  const double dq = (probe_state.stress_compression[2] - before[2]) -
+                    0.5 * ((probe_state.stress_compression[0] - before[0]) +
+                           (probe_state.stress_compression[1] - before[1]));
+  moduli_.shear = dq / (3.0 * modulus_probe_strain);
+}
+
+RveState RveModel::virgin_state() const {
+  RveState state;
+  state.count = orientations_->size();
+  state.stride = orientations_->stride();
+  state.fields.assign(static_cast<std::size_t>(meso_field_count * state.stride), 0.0);
+  const double s = std::sin(alpha0_), c = std::cos(alpha0_);
+  const auto fill = [&](MesoField f, double value) {
+    std::fill_n(state.field(f), state.stride, value);
+  };
+  fill(MesoField::l_n, 2.0 * (1.0 + 2.0 * c));  // Eq. 9 with d = 2r
+  fill(MesoField::l_t, 4.0 * s);
+  fill(MesoField::l_w, 4.0 * s);
+  fill(MesoField::a_sin_alpha, s);
+  fill(MesoField::a_cos_alpha, c);
+  fill(MesoField::b_sin_alpha, s);
+  fill(MesoField::b_cos_alpha, c);
+  refresh(state);
+  return state;
+}
+
+RveState RveModel::isotropic_state(double p0) const {
+  if (!(p0 >= 0.0) || !std::isfinite(p0)) {
+    std::ostringstream message;
+    message << "micro.p0 = " << p0 << " is out of range: allowed [0, inf)";
+    throw std::invalid_argument(message.str());
+  }
+  RveState full = virgin_state();
+  if (p0 == 0.0 && !capillary_) return full;
+  // All orientations are identical under isotropic strain: compress one meso-structure.
+  RveModel single_model = *this;
+  single_model.orientations_ = single_;
+  RveState one = single_model.virgin_state();
+  RveState previous = one;
+  double p_previous = mean_compression(one);
+  const std::array<double, 6> step = {
+      confinement_step, confinement_step, confinement_step, 0, 0, 0};
+  while (mean_compression(one) < p0) {
+    previous = one;
+    p_previous = mean_compression(one);
+    single_model.substeps(one, step, 1);
+    if (mean_compression(one) <= p_previous) {
+      throw std::runtime_error("isotropic confinement does not stiffen: check micro parameters");
+    }
+  }
+  // Land on p0: secant on the fraction of the last step (the response is nearly linear).
+  double low = 0.0, high = 1.0, p_low = p_previous, p_high = mean_compression(one);
+  for (int iteration = 0; iteration < 30 && std::abs(mean_compression(one) - p0) > 1e-12 * p0;
+       ++iteration) {
+    double fraction = low + (p0 - p_low) / (p_high - p_low) * (high - low);
+    fraction = std::clamp(fraction, low, high);
+    one = previous;
+    std::array<double, 6> partial = step;
+    for (double& x : partial) x *= fraction;
+    single_model.substeps(one, partial, 1);
+    const double p = mean_compression(one);
+    if (p < p0) {
+      low = fraction, p_low = p;
+    } else {
+      high = fraction, p_high = p;
+    }
+  }
+  for (int f = 0; f < meso_field_count; ++f) {
+    std::fill_n(full.field(static_cast<MesoField>(f)), full.stride,
+                one.field(static_cast<MesoField>(f))[0]);
+  }
+  refresh(full);
+  return full;
+}
+
+Eigen::Matrix3d RveModel::confine(RveState& state, const Eigen::Matrix3d& target_stress) const {
+  const Eigen::Matrix3d target = 0.5 * (target_stress + target_stress.transpose());
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(target);
+  const Eigen::Vector3d compression = -eigen.eigenvalues();
+  const double lowest = compression.minCoeff(), highest = compression.maxCoeff();
+  if (lowest < 0.0 && !capillary_) {
+    std::ostringstream message;
+    message << "confine: target stress has a tensile principal value " << -lowest
+            << " Pa; a dry RVE carries no tension";
+    throw std::invalid_argument(message.str());
+  }
+  state = isotropic_state(std::max(lowest, 0.0));
+  Eigen::Matrix3d applied = Eigen::Matrix3d::Zero();
+  if (highest - lowest <= 1e-9 * std::max(highest, 1.0)) return applied;
+  // Stress-controlled path in the principal frame, from the isotropic state to the target.
+  MixedControl control;
+  control.stress_controlled = {true, true, true, false, false, false};
+  control.frame = eigen.eigenvectors();
+  control.tolerance = 1e-4 * highest;
+  control.max_unknown_step = 1e-4;
+  const int ramp = std::max(10, static_cast<int>(std::ceil((highest - lowest) / (0.01 * highest))));
+  std::array<double, 6> guess{};
+  const ElasticModuli& k = moduli_;
+  MixedController controller(control);
+  for (int i = 1; i <= ramp; ++i) {
+    const double fraction = static_cast<double>(i) / ramp;
+    std::array<double, 6> goal{};
+    for (int c = 0; c < 3; ++c) {
+      goal[static_cast<std::size_t>(c)] = -(lowest + fraction * (compression(c) - lowest));
+    }
+    if (i == 1) {  // elastic first guess
+      const double increment_mean = (goal[0] + goal[1] + goal[2]) / 3.0 + lowest;
+      for (int c = 0; c < 3; ++c) {
+        const double deviator = goal[static_cast<std::size_t>(c)] + lowest - increment_mean;
+        guess[static_cast<std::size_t>(c)] =
+            increment_mean / (3.0 * k.bulk) + deviator / (2.0 * k.shear);
+      }
+    }
+    const MixedResult result = controller.step(*this, state, guess, goal);
+    guess = result.strain_increment;
+    applied += control.frame * from_voigt(result.strain_increment) * control.frame.transpose();
+  }
+  return applied;
+}
+
+void RveModel::substeps(RveState& state, const std::array<double, 6>& strain_compression,
+                        int count) const {
+  MesoSums sums;
+  for (int i = 0; i < count; ++i) {
+    advance_mesostructures(*orientations_, state.fields.data(), state.stride, strain_compression,
+                           constants_, i + 1 == count ? &sums : nullptr);
+  }
+  finish(state, sums);
+}
+
+void RveModel::finish(RveState& state, MesoSums sums) const {
+  if (capillary_) add_capillary_virial(state, sums);
+  for (std::size_t c = 0; c < 6; ++c) state.stress_compression[c] = sums.virial[c] / sums.volume;
+  state.mean_volume = sums.volume;
+  state.active_fraction = sums.active;
+}
+
+void RveModel::add_capillary_virial(const RveState& state, MesoSums& sums) const {
+  // Eq. 34: attractive bridge forces N^cap = -F_c (compression-positive) added to the normal
+  // forces in Love-Weber only. Which bridges count: CapillaryBridges.
+  const bool until_rupture = parameters_.capillary_bridges == CapillaryBridges::until_rupture;
+  for (int m = 0; m < state.count; ++m) {
+    const MesoVirial v = mesostructure_virial(state.fields.data(), state.stride, m, constants_);
+    const double sa = state.value(MesoField::a_sin_alpha, m);
+    const double ca = state.value(MesoField::a_cos_alpha, m);
+    const double sb = state.value(MesoField::b_sin_alpha, m);
+    const double cb = state.value(MesoField::b_cos_alpha, m);
+    const double alpha_mean = 0.5 * (std::atan2(sa, ca) + std::atan2(sb, cb));  // Eq. 30
+    const CapillaryModel::Forces f = capillary_->bridge_forces(alpha_mean);
+    // Per hexagon: factor of its inclined and of its vertical bridges.
+    const auto bridged = [&](const HexagonForces& h, double weight, double& inclined,
+                             double& vertical) {
+      if (until_rupture) {
+        inclined = h.d_inclined - 2.0 <= f.inclined_rupture_gap ? 1.0 : 0.0;
+        vertical = h.d_vertical - 2.0 <= f.vertical_rupture_gap ? 1.0 : 0.0;
+      } else {
+        inclined = vertical = weight;
+      }
+    };
+    double ia = 0.0, va = 0.0, ib = 0.0, vb = 0.0;
+    bridged(v.a, v.weight_a, ia, va);
+    bridged(v.b, v.weight_b, ib, vb);
+    if (ia + va + ib + vb == 0.0) continue;
+    const double inclined = -f.inclined, vertical = -f.vertical;
+    const double nn =
+        4.0 * ia * inclined * v.a.d_inclined * ca * ca + 2.0 * va * vertical * v.a.d_vertical +
+        4.0 * ib * inclined * v.b.d_inclined * cb * cb + 2.0 * vb * vertical * v.b.d_vertical;
+    const double tt = 4.0 * ia * inclined * v.a.d_inclined * sa * sa;
+    const double ww = 4.0 * ib * inclined * v.b.d_inclined * sb * sb;
+    const Frame& frame = orientations_->frame(m);
+    const Eigen::Matrix3d local = nn * frame.n * frame.n.transpose() +
+                                  tt * frame.t * frame.t.transpose() +
+                                  ww * frame.w * frame.w.transpose();
+    const std::array<double, 6> add = to_voigt(local);
+    for (std::size_t c = 0; c < 6; ++c) sums.virial[c] += orientations_->weight(m) * add[c];
+  }
+}
+
+void RveModel::refresh(RveState& state) const {
+  MesoSums sums;
+  for (int m = 0; m < state.count; ++m) {
+    const MesoVirial v = mesostructure_virial(state.fields.data(), state.stride, m, constants_);
+    const Frame& frame = orientations_->frame(m);
+    const Eigen::Matrix3d local = v.nn * frame.n * frame.n.transpose() +
+                                  v.tt * frame.t * frame.t.transpose() +
+                                  v.ww * frame.w * frame.w.transpose();
+    const std::array<double, 6> add = to_voigt(local);
+    const double w = orientations_->weight(m);
+    for (std::size_t c = 0; c < 6; ++c) sums.virial[c] += w * add[c];
+    sums.volume += w * v.volume;
+    sums.active += w * 0.5 * (v.weight_a + v.weight_b);
+  }
+  finish(state, sums);
+}
+
+Eigen::Matrix3d RveModel::update(RveState& state, const Eigen::Matrix3d& strain_increment) const {
+  if (state.count != orientations_->size() || state.stride != orientations_->stride()) {
+    throw std::invalid_argument("RveModel::update: state has " + std::to_string(state.count) +
+                                " orientations, the model " +
+                                std::to_string(orientations_->size()));
+  }
+  const std::array<double, 6> compression = to_compression(strain_increment);
+  double largest = 0.0;
+  for (double x : compression) largest = std::max(largest, std::abs(x));
+  if (!std::isfinite(largest)) throw std::invalid_argument("RveModel::update: non-finite strain");
+  const int count =
+      std::max(1, static_cast<int>(std::ceil(largest / parameters_.max_strain_increment)));
+  std::array<double, 6> sub = compression;
+  for (double& x : sub) x /= count;
+  substeps(state, sub, count);
+  return stress(state);
+}
+
+Eigen::Matrix3d RveModel::update_rotated(RveState& state,
+                                         const Eigen::Matrix3d& strain_increment_global,
+                                         const Eigen::Matrix3d& rotation) const {
+  const Eigen::Matrix3d local = rotation.transpose() * strain_increment_global * rotation;
+  return rotation * update(state, local) * rotation.transpose();
+}
+
+Eigen::Matrix3d RveModel::stress(const RveState& state) const {
+  return to_tension(state.stress_compression);
+}
+
+std::vector<MesoProbe> RveModel::probe(const RveState& state) const {
+  std::vector<MesoProbe> out(static_cast<std::size_t>(state.count));
+  const double tan_phi = constants_.hexagon.tan_phi_g;
+  for (int m = 0; m < state.count; ++m) {
+    const MesoVirial v = mesostructure_virial(state.fields.data(), state.stride, m, constants_);
+    MesoProbe& p = out[static_cast<std::size_t>(m)];
+    p.volume = v.volume;
+    p.sigma_n = v.nn / v.volume;
+    p.sigma_t = v.tt / v.volume;
+    p.sigma_w = v.ww / v.volume;
+    p.alpha_a =
+        std::atan2(state.value(MesoField::a_sin_alpha, m), state.value(MesoField::a_cos_alpha, m));
+    p.alpha_b =
+        std::atan2(state.value(MesoField::b_sin_alpha, m), state.value(MesoField::b_cos_alpha, m));
+    p.open_a = state.value(MesoField::a_overlap_inclined, m) < 0.0 ||
+               state.value(MesoField::a_overlap_vertical, m) < 0.0;
+    p.open_b = state.value(MesoField::b_overlap_inclined, m) < 0.0 ||
+               state.value(MesoField::b_overlap_vertical, m) < 0.0;
+    const double na = constants_.hexagon.kn * state.value(MesoField::a_overlap_inclined, m);
+    const double nb = constants_.hexagon.kn * state.value(MesoField::b_overlap_inclined, m);
+    p.sliding_a = !p.open_a && na > 0.0 &&
+                  std::abs(state.value(MesoField::a_tangential, m)) >= tan_phi * na * (1.0 - 1e-12);
+    p.sliding_b = !p.open_b && nb > 0.0 &&
+                  std::abs(state.value(MesoField::b_tangential, m)) >= tan_phi * nb * (1.0 - 1e-12);
+    p.contributing = v.weight_a + v.weight_b > 0.0;
+  }
+  return out;
+}
+
+PhiProfile RveModel::phi_profile(const RveState& state) const {
+  const std::vector<MesoProbe> probes = probe(state);
+  PhiProfile profile;
+  profile.phi = orientations_->phi_nodes();
+  const std::size_t nodes = profile.phi.size();
+  std::vector<double> weight(nodes, 0.0);
+  profile.sigma_n.assign(nodes, 0.0);
+  profile.sigma_t.assign(nodes, 0.0);
+  profile.active_fraction.assign(nodes, 0.0);
+  for (int m = 0; m < state.count; ++m) {
+    const auto node = static_cast<std::size_t>(orientations_->phi_node(m));
+    const double w = orientations_->weight(m);
+    const MesoProbe& p = probes[static_cast<std::size_t>(m)];
+    weight[node] += w;
+    profile.sigma_n[node] += w * p.sigma_n;
+    // sigma~_t: the tangential-plane normal stress, averaged over the two hexagon planes.
+    profile.sigma_t[node] += w * 0.5 * (p.sigma_t + p.sigma_w);
+    profile.active_fraction[node] += p.contributing ? w : 0.0;
+  }
+  profile.mean_sigma_n.resize(nodes);
+  profile.mean_sigma_t.resize(nodes);
+  for (std::size_t i = 0; i < nodes; ++i) {
+    profile.mean_sigma_n[i] = profile.sigma_n[i] / weight[i];
+    profile.mean_sigma_t[i] = profile.sigma_t[i] / weight[i];
+    profile.active_fraction[i] /= weight[i];
+    // iint omega dtheta dpsi over the full domain is 1/2 at every phi (omega = 1/(8 pi^2)).
+    profile.sigma_n[i] = 0.5 * profile.mean_sigma_n[i];
+    profile.sigma_t[i] = 0.5 * profile.mean_sigma_t[i];
+  }
+  return profile;
+}
+
+}  // namespace mesosph::micro

@@ -1,0 +1,159 @@
+#pragma once
+// The representative volume element (RVE) of the 3D-H model: one meso-structure per orientation
+// of a shared OrientationSet, stress by Love-Weber and volume averaging (Eqs. 17-20, 34-35).
+//
+// Sign convention: this is the adapter. Strain and stress at this interface are tension-positive
+// continuum quantities in the material frame; inside (RveState, kernel, probes) everything is
+// compression-positive, as in the paper. The flip happens in RveModel::update and
+// RveModel::stress only.
+
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "solver/micro/aligned.hpp"
+#include "solver/micro/capillary.hpp"
+#include "solver/micro/mesostructure.hpp"
+#include "solver/micro/orientations.hpp"
+#include "solver/micro/parameters.hpp"
+
+namespace mesosph::micro {
+
+// Per-orientation state variables, one SoA array each (index = orientation).
+enum class MesoField : int {
+  l_n,                 // meso-structure length along n (l1, Eq. 9), in grain radii
+  l_t,                 // along t (l2)
+  l_w,                 // along w (l3)
+  a_overlap_inclined,  // hexagon A: 2r - d1
+  a_overlap_vertical,  // 2r - d2
+  a_sin_alpha,         // sin(alpha1)
+  a_cos_alpha,         // cos(alpha1)
+  a_tangential,        // T1, Pa r^2
+  b_overlap_inclined,  // hexagon B: 2r - d3
+  b_overlap_vertical,  // 2r - d4
+  b_sin_alpha,         // sin(alpha2)
+  b_cos_alpha,
+  b_tangential,  // T3
+  count
+};
+inline constexpr int meso_field_count = static_cast<int>(MesoField::count);
+
+// A plain copyable value: everything a particle owns. Checkpoint it by copying `fields` and the
+// cached averages.
+struct RveState {
+  int count = 0;                 // orientations
+  int stride = 0;                // padded array length
+  AlignedVector<double> fields;  // meso_field_count arrays of length stride, field-major
+  // Cached after each update: compression-positive volume-averaged stress, material frame
+  // (xx, yy, zz, xy, xz, yz), the weighted meso-structure volume (r^3) and the active fraction.
+  std::array<double, 6> stress_compression{};
+  double mean_volume = 0.0;
+  double active_fraction = 1.0;
+
+  double* field(MesoField f) {
+    return fields.data() + static_cast<std::size_t>(static_cast<int>(f) * stride);
+  }
+  const double* field(MesoField f) const {
+    return fields.data() + static_cast<std::size_t>(static_cast<int>(f) * stride);
+  }
+  double value(MesoField f, int m) const { return field(f)[m]; }
+};
+
+struct ElasticModuli {
+  double bulk = 0.0;                                          // Pa
+  double shear = 0.0;                                         // Pa
+  double p_wave() const { return bulk + 4.0 / 3.0 * shear; }  // constrained modulus, for the CFL
+};
+
+// What a probe reads from one meso-structure (compression-positive, local frame).
+struct MesoProbe {
+  double sigma_n = 0.0;                       // V~ sigma~_nn / V~ (Pa)
+  double sigma_t = 0.0;                       // V~ sigma~_tt / V~
+  double sigma_w = 0.0;                       // V~ sigma~_ww / V~
+  double volume = 0.0;                        // V~ (r^3)
+  double alpha_a = 0.0, alpha_b = 0.0;        // opening angles (rad)
+  bool open_a = false, open_b = false;        // a contact of the hexagon has lost contact
+  bool sliding_a = false, sliding_b = false;  // inclined contact on the Coulomb cone
+  bool contributing = false;                  // counted in the numerator of Eq. 17
+};
+
+// Eq. 37: sigma~^I(phi) = iint omega sigma~ dtheta dpsi at each phi node, with omega normalised
+// over the full Euler domain (omega = 1 / (8 pi^2), so the theta-psi integral of omega is 1/2);
+// `mean_*` are the plain weighted means over theta and psi at that phi.
+struct PhiProfile {
+  std::vector<double> phi;                         // rad, 0 = +z
+  std::vector<double> sigma_n, sigma_t;            // Eq. 37 integrals (Pa)
+  std::vector<double> mean_sigma_n, mean_sigma_t;  // means (Pa)
+  std::vector<double> active_fraction;
+};
+
+class RveModel {
+ public:
+  RveModel(const MicroParameters& parameters, std::shared_ptr<const OrientationSet> orientations);
+
+  const MicroParameters& parameters() const { return parameters_; }
+  const OrientationSet& orientations() const { return *orientations_; }
+  double initial_opening_angle() const { return alpha0_; }
+
+  // Grains just touching, zero forces, alpha1 = alpha2 = alpha0 (hmodel.md section 9).
+  RveState virgin_state() const;
+
+  // Isotropic confinement to mean pressure p0 (Pa, compression-positive magnitude): computed on a
+  // single meso-structure (all orientations stay identical under isotropic strain) by
+  // strain-controlled compression, then copied into every orientation.
+  RveState isotropic_state(double p0) const;
+
+  // Confines `state` to a target stress (tension-positive, symmetric, material frame):
+  // isotropic state at the least compressive principal stress, then a stress-controlled path in
+  // the principal frame to the target (e.g. K0). Returns the strain applied (tension-positive).
+  Eigen::Matrix3d confine(RveState& state, const Eigen::Matrix3d& target_stress) const;
+
+  // Strain-driven update: tension-positive symmetric strain increment in the material frame, split
+  // into sub-steps of at most parameters().max_strain_increment. Returns the tension-positive
+  // Cauchy stress in the material frame.
+  Eigen::Matrix3d update(RveState& state, const Eigen::Matrix3d& strain_increment) const;
+
+  // The same in a rotated frame: the RVE lives in the material frame, `rotation` maps it to the
+  // global frame (Green-Naghdi or Jaumann, Eq. 36). Returns the global stress.
+  Eigen::Matrix3d update_rotated(RveState& state, const Eigen::Matrix3d& strain_increment_global,
+                                 const Eigen::Matrix3d& rotation) const;
+
+  // Tension-positive stress of the last update (material frame).
+  Eigen::Matrix3d stress(const RveState& state) const;
+  double active_fraction(const RveState& state) const { return state.active_fraction; }
+
+  // Moduli of the fully active, elastic, isotropically confined RVE (linear contacts: they do not
+  // depend on p0 to first order). An upper bound of the current tangent, safe for the time step.
+  const ElasticModuli& elastic_moduli() const { return moduli_; }
+
+  // Recomputes the cached averages of `state` from its fields (after loading a checkpoint).
+  void refresh(RveState& state) const;
+
+  std::vector<MesoProbe> probe(const RveState& state) const;
+  PhiProfile phi_profile(const RveState& state) const;  // Eq. 37
+
+  const MesoConstants& constants() const { return constants_; }
+
+  // Capillary bridge split of the meso-structures (Eqs. 28-33); empty if water_content == 0.
+  const CapillaryModel* capillary() const { return capillary_ ? &*capillary_ : nullptr; }
+
+ private:
+  void substeps(RveState& state, const std::array<double, 6>& strain_compression, int count) const;
+  void finish(RveState& state, MesoSums sums) const;
+  void add_capillary_virial(const RveState& state, MesoSums& sums) const;
+
+  MicroParameters parameters_;
+  std::shared_ptr<const OrientationSet> orientations_;
+  std::shared_ptr<const OrientationSet> single_;  // one frame: isotropic confinement
+  MesoConstants constants_;
+  double alpha0_ = 0.0;
+  ElasticModuli moduli_;
+  std::shared_ptr<const CapillaryModel> capillary_;
+};
+
+// Symmetric 3x3 <-> (xx, yy, zz, xy, xz, yz).
+std::array<double, 6> to_voigt(const Eigen::Matrix3d& tensor);
+Eigen::Matrix3d from_voigt(const std::array<double, 6>& components);
+
+}  // namespace mesosph::micro
