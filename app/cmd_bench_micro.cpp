@@ -137,9 +137,11 @@ void run(const BenchMicroOptions& o) {
     set_exit_code(kExitBadInput);
     return;
   }
-  if (!(o.state_megabytes >= 1.0 && o.state_megabytes <= 4000.0)) {
+  // Down to 0.1 MB so that the state of all particles fits in one core's L2 (1 MB): the
+  // in-cache figure separates the kernel's own cost from the memory traffic.
+  if (!(o.state_megabytes >= 0.1 && o.state_megabytes <= 4000.0)) {
     std::cerr << "mesosph bench micro: --state-mb = " << o.state_megabytes
-              << " is out of range: allowed [1, 4000]\n";
+              << " is out of range: allowed [0.1, 4000]\n";
     set_exit_code(kExitBadInput);
     return;
   }

@@ -6,18 +6,22 @@ target_link_libraries(mesosph_micro PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIV
 
 # The meso-structure loop must vectorise (notes/meso-kernel-cost.md): -fno-trapping-math lets
 # GCC 12 if-convert the blended elastic/plastic branches without changing any result.
+# -fschedule-insns -fsched-pressure: the scheduler before register allocation (off by default on
+# x86) interleaves the independent chains of hexagons A and B in the long loop body, which runs
+# latency-bound otherwise; 15-20 % faster on Zen 5, same results bit for bit.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/mesostructure_kernel.cpp PROPERTIES
-                            COMPILE_OPTIONS "-fno-trapping-math;-funroll-loops")
+                            COMPILE_OPTIONS
+                            "-fno-trapping-math;-funroll-loops;-fschedule-insns;-fsched-pressure")
 if(MESOSPH_VEC_REPORT)
   set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/mesostructure_kernel.cpp APPEND PROPERTY
                COMPILE_OPTIONS "-fopt-info-vec-optimized")
-  # Expected: "loop vectorized using 64 byte vectors" at the two orientation loops of
-  # advance_all (lines of `for (int m = 0; m < stride; ++m)`); for the reasons of a failure,
+  # Expected: "loop vectorized using 64 byte vectors" at the two 8-lane loops of advance_all
+  # (lines of `for (int m = 0; m < meso_block; ++m)`); for the reasons of a failure,
   # rebuild the file by hand with -fopt-info-vec-missed.
 endif()
 
 # Vectorisation is checked, not assumed: `cmake --build <dir> --target mesosph_micro_vec_check`
-# counts the AVX-512 instructions in the kernel object (about 4700 when the orientation loops
+# counts the AVX-512 instructions in the kernel object (about 5600 when the orientation loops
 # vectorise with -march=native on an AVX-512 machine, a handful when they silently stay scalar).
 find_program(MESOSPH_OBJDUMP objdump)
 if(MESOSPH_OBJDUMP)

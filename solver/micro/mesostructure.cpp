@@ -13,10 +13,8 @@ double virgin_volume(double alpha0, double volume_polyhedron) {
   return volume_polyhedron * polyhedron + (1.0 - volume_polyhedron) * l1 * l2 * l2;
 }
 
-MesoVirial mesostructure_virial(const double* fields, int stride, int m, const MesoConstants& k) {
-  const auto at = [&](MesoField f) {
-    return fields[static_cast<std::ptrdiff_t>(static_cast<int>(f) * stride + m)];
-  };
+MesoVirial mesostructure_virial(const double* fields, int m, const MesoConstants& k) {
+  const auto at = [&](MesoField f) { return fields[meso_index(f, m)]; };
   MesoVirial out;
   const double ln = at(MesoField::l_n), lt = at(MesoField::l_t), lw = at(MesoField::l_w);
   out.a = hexagon_forces(at(MesoField::a_overlap_inclined), at(MesoField::a_overlap_vertical),

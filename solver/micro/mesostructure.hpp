@@ -31,7 +31,8 @@ struct MesoSums {
 // (16/3) sin^2(alpha0) (3 + 2 cos(alpha0)) for the polyhedron.
 double virgin_volume(double alpha0, double volume_polyhedron);
 
-// One sub-step for every meso-structure of an RVE (fields: see RveState, field-major, `stride`).
+// One sub-step for every meso-structure of an RVE (fields: see RveState, blocked by meso_index,
+// `stride` orientations).
 // strain_compression: compression-positive strain increment (xx, yy, zz, xy, xz, yz), tensor
 // components. If `sums` is not null, the stress sums after the step are written there.
 // This is the hot loop; it lives in mesostructure_kernel.cpp (compiled for vectorisation).
@@ -47,7 +48,6 @@ struct MesoVirial {
   double weight_a = 0.0, weight_b = 0.0;  // 0/1 factors of each hexagon's terms in Eq. 17
   HexagonForces a{}, b{};
 };
-MesoVirial mesostructure_virial(const double* fields, int stride, int m,
-                                const MesoConstants& constants);
+MesoVirial mesostructure_virial(const double* fields, int m, const MesoConstants& constants);
 
 }  // namespace mesosph::micro

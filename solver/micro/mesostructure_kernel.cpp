@@ -1,13 +1,19 @@
 // The hot loop of the 3D-H model. Compiled with -fno-trapping-math (see CMakeLists.txt): under
 // GCC 12's default trapping semantics the if-converter refuses to blend the elastic and plastic
 // branches and the loop silently stays scalar (notes/meso-kernel-cost.md). The option does not
-// change any result; it only lets the compiler evaluate both arms.
+// change any result; it only lets the compiler evaluate both arms. It is also compiled with
+// -fschedule-insns -fsched-pressure, which interleaves the two hexagons' dependency chains.
 
 #include "solver/micro/mesostructure.hpp"
 #include "solver/micro/rve.hpp"
 
 namespace mesosph::micro {
 namespace {
+
+// Software prefetch distance in blocks of the state (832 B each). Measured on 2 Zen 5 cores with
+// 500 orientations per particle, state out of cache: 4 blocks is the fastest, 2 and 8 are about
+// 7 % slower, 16 slower still.
+constexpr int prefetch_blocks = 4;
 
 // Pathological contacts (hmodel.md section 6): apex grains touching when l1 < 2r, and the
 // lateral pairs of a hexagon when l2 (or l3) < 2r; linear springs with the contact stiffness.
@@ -25,43 +31,29 @@ inline __attribute__((always_inline)) double lateral_pair_virial(double l_latera
 template <bool Assemble, bool PerMesoLabel, bool Polyhedron, bool Recreate>
 void advance_all(const OrientationSet& orientations, double* __restrict fields, int stride,
                  const std::array<double, 6>& e, const MesoConstants& k, MesoSums* sums) {
-  const auto column = [&](MesoField f) {
-    return fields + static_cast<std::ptrdiff_t>(static_cast<int>(f) * stride);
-  };
-  double* __restrict l_n = column(MesoField::l_n);
-  double* __restrict l_t = column(MesoField::l_t);
-  double* __restrict l_w = column(MesoField::l_w);
-  double* __restrict a_ov1 = column(MesoField::a_overlap_inclined);
-  double* __restrict a_ov2 = column(MesoField::a_overlap_vertical);
-  double* __restrict a_s = column(MesoField::a_sin_alpha);
-  double* __restrict a_c = column(MesoField::a_cos_alpha);
-  double* __restrict a_t = column(MesoField::a_tangential);
-  double* __restrict b_ov1 = column(MesoField::b_overlap_inclined);
-  double* __restrict b_ov2 = column(MesoField::b_overlap_vertical);
-  double* __restrict b_s = column(MesoField::b_sin_alpha);
-  double* __restrict b_c = column(MesoField::b_cos_alpha);
-  double* __restrict b_t = column(MesoField::b_tangential);
+  // Offsets of the fields inside one block of the state (see meso_index).
+  constexpr auto offset = [](MesoField f) { return static_cast<int>(f) * meso_block; };
   // Frame products as named pointers: an array of pointers would be reloaded from memory every
   // iteration and GCC then refuses to vectorise ("no vectype for stmt").
-  const double* __restrict n0 = orientations.product(0, 0);
-  const double* __restrict n1 = orientations.product(0, 1);
-  const double* __restrict n2 = orientations.product(0, 2);
-  const double* __restrict n3 = orientations.product(0, 3);
-  const double* __restrict n4 = orientations.product(0, 4);
-  const double* __restrict n5 = orientations.product(0, 5);
-  const double* __restrict t0 = orientations.product(1, 0);
-  const double* __restrict t1 = orientations.product(1, 1);
-  const double* __restrict t2 = orientations.product(1, 2);
-  const double* __restrict t3 = orientations.product(1, 3);
-  const double* __restrict t4 = orientations.product(1, 4);
-  const double* __restrict t5 = orientations.product(1, 5);
-  const double* __restrict w0 = orientations.product(2, 0);
-  const double* __restrict w1 = orientations.product(2, 1);
-  const double* __restrict w2 = orientations.product(2, 2);
-  const double* __restrict w3 = orientations.product(2, 3);
-  const double* __restrict w4 = orientations.product(2, 4);
-  const double* __restrict w5 = orientations.product(2, 5);
-  const double* __restrict weight = orientations.weights();
+  const double* const n0_all = orientations.product(0, 0);
+  const double* const n1_all = orientations.product(0, 1);
+  const double* const n2_all = orientations.product(0, 2);
+  const double* const n3_all = orientations.product(0, 3);
+  const double* const n4_all = orientations.product(0, 4);
+  const double* const n5_all = orientations.product(0, 5);
+  const double* const t0_all = orientations.product(1, 0);
+  const double* const t1_all = orientations.product(1, 1);
+  const double* const t2_all = orientations.product(1, 2);
+  const double* const t3_all = orientations.product(1, 3);
+  const double* const t4_all = orientations.product(1, 4);
+  const double* const t5_all = orientations.product(1, 5);
+  const double* const w0_all = orientations.product(2, 0);
+  const double* const w1_all = orientations.product(2, 1);
+  const double* const w2_all = orientations.product(2, 2);
+  const double* const w3_all = orientations.product(2, 3);
+  const double* const w4_all = orientations.product(2, 4);
+  const double* const w5_all = orientations.product(2, 5);
+  const double* const weight_all = orientations.weights();
   const double e0 = e[0], e1 = e[1], e2 = e[2], e3 = e[3], e4 = e[4], e5 = e[5];
   const HexagonConstants hk = k.hexagon;
   const double volume_scale = k.volume_scale;
@@ -111,38 +103,108 @@ void advance_all(const OrientationSet& orientations, double* __restrict fields, 
   const double volume = volume_scale * (Polyhedron ? polyhedron : box);                        \
   const double wm = weight[m];
 
-  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, s4 = 0.0, s5 = 0.0, vol = 0.0, act = 0.0;
-  if constexpr (Assemble) {
-#pragma omp simd reduction(+ : s0, s1, s2, s3, s4, s5, vol, act)
-    for (int m = 0; m < stride; ++m) {
-      MESOSPH_MESO_STEP_BODY
-      // Eq. 17 numerator: sum w P^T diag(V~ sigma~) P (off-diagonal products carry a factor 2).
-      s0 += wm * (vnn * n0[m] + vtt * t0[m] + vww * w0[m]);
-      s1 += wm * (vnn * n1[m] + vtt * t1[m] + vww * w1[m]);
-      s2 += wm * (vnn * n2[m] + vtt * t2[m] + vww * w2[m]);
-      s3 += wm * (vnn * n3[m] + vtt * t3[m] + vww * w3[m]);
-      s4 += wm * (vnn * n4[m] + vtt * t4[m] + vww * w4[m]);
-      s5 += wm * (vnn * n5[m] + vtt * t5[m] + vww * w5[m]);
-      vol += wm * volume;
-      act += wm * 0.5 * (fa + fb);
+  // Pointers of one block, for the body above: the state of the block, and the shared frame
+  // products and weights of its orientations (these stay structure-of-arrays: they are read only
+  // and shared by all particles, so they live in L2).
+#define MESOSPH_MESO_BLOCK_POINTERS                                                             \
+  double* __restrict const base = fields + static_cast<std::ptrdiff_t>(b) * meso_block_doubles; \
+  const std::ptrdiff_t first = static_cast<std::ptrdiff_t>(b) * meso_block;                     \
+  double* __restrict const l_n = base + offset(MesoField::l_n);                                 \
+  double* __restrict const l_t = base + offset(MesoField::l_t);                                 \
+  double* __restrict const l_w = base + offset(MesoField::l_w);                                 \
+  double* __restrict const a_ov1 = base + offset(MesoField::a_overlap_inclined);                \
+  double* __restrict const a_ov2 = base + offset(MesoField::a_overlap_vertical);                \
+  double* __restrict const a_s = base + offset(MesoField::a_sin_alpha);                         \
+  double* __restrict const a_c = base + offset(MesoField::a_cos_alpha);                         \
+  double* __restrict const a_t = base + offset(MesoField::a_tangential);                        \
+  double* __restrict const b_ov1 = base + offset(MesoField::b_overlap_inclined);                \
+  double* __restrict const b_ov2 = base + offset(MesoField::b_overlap_vertical);                \
+  double* __restrict const b_s = base + offset(MesoField::b_sin_alpha);                         \
+  double* __restrict const b_c = base + offset(MesoField::b_cos_alpha);                         \
+  double* __restrict const b_t = base + offset(MesoField::b_tangential);                        \
+  const double* __restrict const n0 = n0_all + first;                                           \
+  const double* __restrict const n1 = n1_all + first;                                           \
+  const double* __restrict const n2 = n2_all + first;                                           \
+  const double* __restrict const n3 = n3_all + first;                                           \
+  const double* __restrict const n4 = n4_all + first;                                           \
+  const double* __restrict const n5 = n5_all + first;                                           \
+  const double* __restrict const t0 = t0_all + first;                                           \
+  const double* __restrict const t1 = t1_all + first;                                           \
+  const double* __restrict const t2 = t2_all + first;                                           \
+  const double* __restrict const t3 = t3_all + first;                                           \
+  const double* __restrict const t4 = t4_all + first;                                           \
+  const double* __restrict const t5 = t5_all + first;                                           \
+  const double* __restrict const w0 = w0_all + first;                                           \
+  const double* __restrict const w1 = w1_all + first;                                           \
+  const double* __restrict const w2 = w2_all + first;                                           \
+  const double* __restrict const w3 = w3_all + first;                                           \
+  const double* __restrict const w4 = w4_all + first;                                           \
+  const double* __restrict const w5 = w5_all + first;                                           \
+  const double* __restrict const weight = weight_all + first;
+
+  const int blocks = stride / meso_block;
+  // The state is one sequential stream, but the hardware prefetcher stops at every 4 KB page
+  // (five blocks) and has to retrain, so on its own a single stream keeps few misses in flight:
+  // without the software prefetch the blocked layout is 1.8 times slower out of cache than the
+  // field-major one. Write intent, as every line is written back. The last block is asked for
+  // again near the end rather than reading past the particle's state.
+  const auto prefetch_ahead = [&](int b) {
+    const int ahead = b + prefetch_blocks < blocks ? b + prefetch_blocks : blocks - 1;
+    const double* const block = fields + static_cast<std::ptrdiff_t>(ahead) * meso_block_doubles;
+    for (int line = 0; line < meso_block_doubles; line += meso_block) {
+      __builtin_prefetch(block + line, 1);
     }
+  };
+  if constexpr (Assemble) {
+    // One partial sum per lane, carried across the blocks in memory (L1): a reduction clause on
+    // the 8-lane loop would reduce horizontally in every block. Lane j sums orientations j, j + 8,
+    // ... in order and the lanes are then added in order, which is how GCC evaluates an `omp simd`
+    // reduction over all orientations: the sums do not depend on the layout.
+    alignas(simd_alignment) double s0[meso_block] = {}, s1[meso_block] = {}, s2[meso_block] = {},
+                                   s3[meso_block] = {}, s4[meso_block] = {}, s5[meso_block] = {},
+                                   vol[meso_block] = {}, act[meso_block] = {};
+    for (int b = 0; b < blocks; ++b) {
+      prefetch_ahead(b);
+      MESOSPH_MESO_BLOCK_POINTERS
+#pragma omp simd simdlen(8)
+      for (int m = 0; m < meso_block; ++m) {
+        MESOSPH_MESO_STEP_BODY
+        // Eq. 17 numerator: sum w P^T diag(V~ sigma~) P (off-diagonal products carry a factor 2).
+        s0[m] += wm * (vnn * n0[m] + vtt * t0[m] + vww * w0[m]);
+        s1[m] += wm * (vnn * n1[m] + vtt * t1[m] + vww * w1[m]);
+        s2[m] += wm * (vnn * n2[m] + vtt * t2[m] + vww * w2[m]);
+        s3[m] += wm * (vnn * n3[m] + vtt * t3[m] + vww * w3[m]);
+        s4[m] += wm * (vnn * n4[m] + vtt * t4[m] + vww * w4[m]);
+        s5[m] += wm * (vnn * n5[m] + vtt * t5[m] + vww * w5[m]);
+        vol[m] += wm * volume;
+        act[m] += wm * 0.5 * (fa + fb);
+      }
+    }
+    const auto lanes = [](const double* lane) {
+      double total = 0.0;
+      for (int m = 0; m < meso_block; ++m) total += lane[m];
+      return total;
+    };
+    sums->virial = {lanes(s0),       lanes(s1),       lanes(s2),
+                    0.5 * lanes(s3), 0.5 * lanes(s4), 0.5 * lanes(s5)};
+    sums->volume = lanes(vol);
+    sums->active = lanes(act);
   } else {
     // Intermediate sub-steps: no stress assembly (hmodel.md section 10 needs it after the last
-    // one only); the contribution arithmetic is dead code here and removed by the compiler. No
-    // reduction clause: unused private copies would leave memsets in the body and block it.
-#pragma omp simd
-    for (int m = 0; m < stride; ++m) {
-      MESOSPH_MESO_STEP_BODY
-      static_cast<void>(vnn), static_cast<void>(vtt), static_cast<void>(vww);
-      static_cast<void>(volume), static_cast<void>(wm);
+    // one only); the contribution arithmetic is dead code here and removed by the compiler.
+    for (int b = 0; b < blocks; ++b) {
+      prefetch_ahead(b);
+      MESOSPH_MESO_BLOCK_POINTERS
+#pragma omp simd simdlen(8)
+      for (int m = 0; m < meso_block; ++m) {
+        MESOSPH_MESO_STEP_BODY
+        static_cast<void>(vnn), static_cast<void>(vtt), static_cast<void>(vww);
+        static_cast<void>(volume), static_cast<void>(wm);
+      }
     }
   }
+#undef MESOSPH_MESO_BLOCK_POINTERS
 #undef MESOSPH_MESO_STEP_BODY
-  if constexpr (Assemble) {
-    sums->virial = {s0, s1, s2, 0.5 * s3, 0.5 * s4, 0.5 * s5};
-    sums->volume = vol;
-    sums->active = act;
-  }
 }
 
 }  // namespace

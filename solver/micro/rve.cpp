@@ -87,8 +87,8 @@ RveModel::RveModel(const MicroParameters& parameters,
     single_model.orientations_ = single_;
     RveState one = single_model.virgin_state();
     for (int f = 0; f < meso_field_count; ++f) {
-      std::fill_n(one.field(static_cast<MesoField>(f)), one.stride,
-                  probe_state.field(static_cast<MesoField>(f))[0]);
+      const auto field = static_cast<MesoField>(f);
+      for (int m = 0; m < one.stride; ++m) one.at(field, m) = probe_state.value(field, 0);
     }
     single_model.refresh(one);
     const double p_before = mean_compression(one);
@@ -114,7 +114,7 @@ RveState RveModel::virgin_state() const {
   state.fields.assign(static_cast<std::size_t>(meso_field_count * state.stride), 0.0);
   const double s = std::sin(alpha0_), c = std::cos(alpha0_);
   const auto fill = [&](MesoField f, double value) {
-    std::fill_n(state.field(f), state.stride, value);
+    for (int m = 0; m < state.stride; ++m) state.at(f, m) = value;
   };
   fill(MesoField::l_n, 2.0 * (1.0 + 2.0 * c));  // Eq. 9 with d = 2r
   fill(MesoField::l_t, 4.0 * s);
@@ -169,8 +169,8 @@ RveState RveModel::isotropic_state(double p0) const {
     }
   }
   for (int f = 0; f < meso_field_count; ++f) {
-    std::fill_n(full.field(static_cast<MesoField>(f)), full.stride,
-                one.field(static_cast<MesoField>(f))[0]);
+    const auto field = static_cast<MesoField>(f);
+    for (int m = 0; m < full.stride; ++m) full.at(field, m) = one.value(field, 0);
   }
   refresh(full);
   return full;
@@ -243,7 +243,7 @@ void RveModel::add_capillary_virial(const RveState& state, MesoSums& sums) const
   // forces in Love-Weber only. Which bridges count: CapillaryBridges.
   const bool until_rupture = parameters_.capillary_bridges == CapillaryBridges::until_rupture;
   for (int m = 0; m < state.count; ++m) {
-    const MesoVirial v = mesostructure_virial(state.fields.data(), state.stride, m, constants_);
+    const MesoVirial v = mesostructure_virial(state.fields.data(), m, constants_);
     const double sa = state.value(MesoField::a_sin_alpha, m);
     const double ca = state.value(MesoField::a_cos_alpha, m);
     const double sb = state.value(MesoField::b_sin_alpha, m);
@@ -282,7 +282,7 @@ void RveModel::add_capillary_virial(const RveState& state, MesoSums& sums) const
 void RveModel::refresh(RveState& state) const {
   MesoSums sums;
   for (int m = 0; m < state.count; ++m) {
-    const MesoVirial v = mesostructure_virial(state.fields.data(), state.stride, m, constants_);
+    const MesoVirial v = mesostructure_virial(state.fields.data(), m, constants_);
     const Frame& frame = orientations_->frame(m);
     const Eigen::Matrix3d local = v.nn * frame.n * frame.n.transpose() +
                                   v.tt * frame.t * frame.t.transpose() +
@@ -329,7 +329,7 @@ std::vector<MesoProbe> RveModel::probe(const RveState& state) const {
   std::vector<MesoProbe> out(static_cast<std::size_t>(state.count));
   const double tan_phi = constants_.hexagon.tan_phi_g;
   for (int m = 0; m < state.count; ++m) {
-    const MesoVirial v = mesostructure_virial(state.fields.data(), state.stride, m, constants_);
+    const MesoVirial v = mesostructure_virial(state.fields.data(), m, constants_);
     MesoProbe& p = out[static_cast<std::size_t>(m)];
     p.volume = v.volume;
     p.sigma_n = v.nn / v.volume;

@@ -20,7 +20,7 @@
 
 namespace mesosph::micro {
 
-// Per-orientation state variables, one SoA array each (index = orientation).
+// Per-orientation state variables (index = orientation).
 enum class MesoField : int {
   l_n,                 // meso-structure length along n (l1, Eq. 9), in grain radii
   l_t,                 // along t (l2)
@@ -39,25 +39,31 @@ enum class MesoField : int {
 };
 inline constexpr int meso_field_count = static_cast<int>(MesoField::count);
 
+// Layout of the fields: blocks of meso_block orientations (one AVX-512 vector of doubles), each
+// block holding all meso_field_count fields of its orientations contiguously (array of structures
+// of arrays). One sub-step then reads and writes a single sequential stream per particle instead
+// of one per field, which the hardware prefetcher follows from the first block on.
+inline constexpr int meso_block = simd_width_doubles;
+inline constexpr int meso_block_doubles = meso_field_count * meso_block;
+inline std::size_t meso_index(MesoField f, int m) {
+  return static_cast<std::size_t>((m / meso_block) * meso_block_doubles +
+                                  static_cast<int>(f) * meso_block + m % meso_block);
+}
+
 // A plain copyable value: everything a particle owns. Checkpoint it by copying `fields` and the
 // cached averages.
 struct RveState {
   int count = 0;                 // orientations
-  int stride = 0;                // padded array length
-  AlignedVector<double> fields;  // meso_field_count arrays of length stride, field-major
+  int stride = 0;                // padded orientation count, a multiple of meso_block
+  AlignedVector<double> fields;  // meso_field_count * stride values, blocked (meso_index)
   // Cached after each update: compression-positive volume-averaged stress, material frame
   // (xx, yy, zz, xy, xz, yz), the weighted meso-structure volume (r^3) and the active fraction.
   std::array<double, 6> stress_compression{};
   double mean_volume = 0.0;
   double active_fraction = 1.0;
 
-  double* field(MesoField f) {
-    return fields.data() + static_cast<std::size_t>(static_cast<int>(f) * stride);
-  }
-  const double* field(MesoField f) const {
-    return fields.data() + static_cast<std::size_t>(static_cast<int>(f) * stride);
-  }
-  double value(MesoField f, int m) const { return field(f)[m]; }
+  double& at(MesoField f, int m) { return fields[meso_index(f, m)]; }
+  double value(MesoField f, int m) const { return fields[meso_index(f, m)]; }
 };
 
 struct ElasticModuli {
