@@ -19,6 +19,7 @@
 
 #include "app/command_status.hpp"
 #include "app/exit_codes.hpp"
+#include "solver/scenario/atomic_write.hpp"
 #include "solver/micro/mesostructure.hpp"
 #include "solver/micro/rve.hpp"
 
@@ -46,22 +47,6 @@ struct BenchMicroOptions {
   double state_megabytes = 300.0;
   int repeats = 11;
 };
-
-void write_atomically(const std::filesystem::path& file, const std::string& content) {
-  const std::filesystem::path temporary = file.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << content;
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, file, error);
-  if (error) {
-    std::filesystem::remove(temporary);
-    throw std::runtime_error("cannot rename " + temporary.string() + ": " + error.message());
-  }
-}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -212,7 +197,7 @@ void run(const BenchMicroOptions& o) {
          << "}\n";
     const std::filesystem::path dir(o.out_dir);
     std::filesystem::create_directories(dir);
-    write_atomically(dir / "micro.json", json.str());
+    scenario::write_file_atomically(dir / "micro.json", json.str());
     std::printf(
         "bench micro: %zu particles x %d orientations (%.0f MB): %.2f ns/update 1 thread, "
         "%.2f ns/update 2 threads (%.2f per core); floor %.2f / %.2f ns -> %s\n",

@@ -14,6 +14,7 @@
 
 #include "app/command_status.hpp"
 #include "app/exit_codes.hpp"
+#include "solver/scenario/atomic_write.hpp"
 #include "solver/micro/element_test.hpp"
 
 #ifdef MESOSPH_HAVE_VIZ
@@ -51,23 +52,6 @@ std::string with_option_names(std::string message) {
     }
   }
   return message;
-}
-
-void write_atomically(const std::filesystem::path& file, const std::string& content) {
-  const std::filesystem::path temporary = file.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << content;
-    out.close();
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, file, error);
-  if (error) {
-    std::filesystem::remove(temporary);
-    throw std::runtime_error("cannot rename " + temporary.string() + " to " + file.string() + ": " +
-                             error.message());
-  }
 }
 
 std::string element_csv(const micro::ElementResult& result) {
@@ -160,8 +144,8 @@ void run(const ElementCommand& command) {
     const micro::ElementResult result = micro::run_element_test(c.options);
     const std::filesystem::path dir(c.out_dir);
     std::filesystem::create_directories(dir);
-    write_atomically(dir / "element.csv", element_csv(result));
-    write_atomically(dir / "summary.json", summary_json(c, result));
+    scenario::write_file_atomically(dir / "element.csv", element_csv(result));
+    scenario::write_file_atomically(dir / "summary.json", summary_json(c, result));
 #ifdef MESOSPH_HAVE_VIZ
     if (c.plot) write_plot(result, dir / "element.png", c.test);
 #endif

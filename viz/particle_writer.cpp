@@ -8,7 +8,7 @@
 #include <system_error>
 #include <utility>
 
-#include "viz/atomic_file.hpp"
+#include "solver/scenario/atomic_write.hpp"
 #include "viz/vtp_file.hpp"
 
 namespace mesosph::viz {
@@ -80,7 +80,7 @@ void PvdSeriesWriter::write_collection() const {
             "\" group=\"\" part=\"0\" file=\"" + frame.file_name + "\"/>\n";
   text += "  </Collection>\n</VTKFile>\n";
 
-  write_file_atomically(file, [&](const std::filesystem::path& temporary) {
+  scenario::write_file_atomically(file, [&](const std::filesystem::path& temporary) {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     out << text;
     out.close();

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "viz/atomic_file.hpp"
+#include "solver/scenario/atomic_write.hpp"
 
 namespace mesosph::viz {
 
@@ -31,7 +31,7 @@ void write_rgba_png(const std::filesystem::path& file, int width, int height,
   image->SetDimensions(width, height, 1);
   image->GetPointData()->SetScalars(pixels);
 
-  write_file_atomically(file, [&](const std::filesystem::path& temporary) {
+  scenario::write_file_atomically(file, [&](const std::filesystem::path& temporary) {
     vtkNew<vtkPNGWriter> writer;
     writer->SetInputData(image);
     writer->SetCompressionLevel(1);

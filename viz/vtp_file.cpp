@@ -20,7 +20,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "viz/atomic_file.hpp"
+#include "solver/scenario/atomic_write.hpp"
 
 namespace mesosph::viz {
 namespace {
@@ -127,7 +127,7 @@ void write_vtp_file(const std::filesystem::path& file, const PointCloud& cloud,
                     VtpCompressor compressor) {
   validate_point_cloud(cloud, file);
   const auto poly_data = make_poly_data(cloud);
-  write_file_atomically(file, [&](const std::filesystem::path& temporary) {
+  scenario::write_file_atomically(file, [&](const std::filesystem::path& temporary) {
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetInputData(poly_data);
     writer->SetFileName(temporary.c_str());

@@ -1,22 +1,18 @@
 #pragma once
-// Files appear whole or not at all: written to a temporary name beside the target, then renamed.
+// Nothing half-written: a file is produced under a temporary name in its own directory (so the
+// rename stays on one file system) and renamed over the final name only once complete.
 #include <filesystem>
-#include <fstream>
-#include <stdexcept>
+#include <functional>
 #include <string>
 
 namespace mesosph::scenario {
 
-inline void write_file_atomically(const std::filesystem::path& file, const std::string& content) {
-  const std::filesystem::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(tmp.string() + ": cannot be written");
-    out << content;
-    out.flush();
-    if (!out) throw std::runtime_error(tmp.string() + ": write failed (disk full?)");
-  }
-  std::filesystem::rename(tmp, file);
-}
+// Calls write_to(temporary) and renames the temporary to `file`. If write_to throws, or the rename
+// fails, the temporary is removed and std::runtime_error naming `file` is thrown.
+void write_file_atomically(const std::filesystem::path& file,
+                           const std::function<void(const std::filesystem::path&)>& write_to);
+
+// The same for a file whose whole content is in memory.
+void write_file_atomically(const std::filesystem::path& file, const std::string& content);
 
 }  // namespace mesosph::scenario

@@ -1,11 +1,13 @@
-#include "viz/atomic_file.hpp"
+#include "solver/scenario/atomic_write.hpp"
+
+#include <fstream>
 
 #include <unistd.h>
 
 #include <stdexcept>
 #include <string>
 
-namespace mesosph::viz {
+namespace mesosph::scenario {
 namespace {
 
 // Hidden, unique per process, and with the final extension last so writers that append a default
@@ -42,4 +44,18 @@ void write_file_atomically(const std::filesystem::path& file,
   }
 }
 
-}  // namespace mesosph::viz
+}  // namespace mesosph::scenario
+
+namespace mesosph::scenario {
+
+void write_file_atomically(const std::filesystem::path& file, const std::string& content) {
+  write_file_atomically(file, [&](const std::filesystem::path& temporary) {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot open " + temporary.string());
+    out << content;
+    out.close();
+    if (!out) throw std::runtime_error("write failed (disk full?)");
+  });
+}
+
+}  // namespace mesosph::scenario
