@@ -23,6 +23,8 @@ struct ParticleSet {
   // Spatial velocity gradient L = grad v, and the deformation gradient F (dF/dt = L F).
   std::vector<Mat<Dim>> velocity_gradient;
   std::vector<Mat<Dim>> deformation_gradient;
+  // Push of Coulomb walls on the particle, per unit mass, averaged over a few wave periods.
+  std::vector<double> wall_normal_acceleration;
   std::vector<std::int64_t> id;
   std::vector<std::int32_t> material_id;
 
@@ -39,6 +41,7 @@ struct ParticleSet {
     stress.resize(n, Mat3::Zero());
     velocity_gradient.resize(n, Mat<Dim>::Zero());
     deformation_gradient.resize(n, Mat<Dim>::Identity());
+    wall_normal_acceleration.resize(n, 0.0);
     id.resize(n, 0);
     material_id.resize(n, 0);
   }

@@ -217,14 +217,22 @@ void Simulation<Dim>::compute_accelerations() {
       acceleration += pair(xj, p.velocity[j], p.mass[j], p.density[j], stress_block_[j],
                            sound_speed_[j]);
     });
+    double coulomb_push = 0.0;
     wall_cells_.for_each_within(xi, radius, [&](std::uint32_t a, const Vec<Dim>& xj) {
       const std::uint32_t k = active_wall_index_[a];
       if (!w.wetted[k]) return;
       const double rho_w = w.density[k];
       const Mat<Dim> sigma_w = w.stress[k].template topLeftCorner<Dim, Dim>();
-      acceleration += pair(xj, w.velocity[k], rho_w * wall_volume, rho_w, sigma_w, c_i);
+      const Vec<Dim> f = pair(xj, w.velocity[k], rho_w * wall_volume, rho_w, sigma_w, c_i);
+      acceleration += f;
+      const Wall<Dim>& wall = scene_.walls[w.wall[k]];
+      if (wall.friction == WallFriction::coulomb) coulomb_push += f.dot(wall.normal);
     });
     p.acceleration[i] = acceleration + scene_.gravity;
+    // The wall's push swings with every elastic wave; Coulomb friction takes its mean over a few
+    // wave crossings of the kernel (relaxation time 20 h / c).
+    const double relax = steps_ == 0 ? 1.0 : std::min(1.0, last_dt_ * c_i / (20.0 * h));
+    p.wall_normal_acceleration[i] += relax * (coulomb_push - p.wall_normal_acceleration[i]);
   }
 }
 
@@ -268,32 +276,28 @@ void Simulation<Dim>::compute_deformation_rates() {
 
 template <int Dim>
 void Simulation<Dim>::apply_floor_friction(double dt) {
-  // Coulomb's law on the particles touching a Coulomb wall (centre closer than one spacing): the
-  // normal force is their normal stress times their face area, N = -n.sigma.n dx^(Dim-1), and the
-  // tangential force is at most mu N; below that limit the particle sticks (its tangential
-  // velocity relative to the wall stops). The particle's own stress is smooth, unlike the one-sided
-  // kernel sum of the wall's push, which swings with every elastic wave.
+  // Coulomb's law on the particles a Coulomb wall pushes: the tangential force is at most mu times
+  // the wall's normal push (its pair forces in the momentum sum, time-averaged), and below that
+  // limit the particle sticks (its tangential velocity relative to the wall stops). The sum of the
+  // pushes over all particles is the wall's reaction, so the total friction is mu times the weight
+  // carried. Neither the instantaneous push (clipped at zero while elastic waves swing it, it
+  // overestimates the mean) nor the particle's own normal stress (a uniform offset of it near the
+  // wall exerts no force, so it drifts) gave the sliding block its Coulomb deceleration.
   auto& p = scene_.particles;
-  const double dx = scene_.sph.spacing;
-  const double face = std::pow(dx, Dim - 1);
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
   for (const Wall<Dim>& wall : scene_.walls) {
     if (!wall.active || wall.friction != WallFriction::coulomb) continue;
     const Vec<Dim> nrm = wall.normal;
-    Vec<3> n3 = Vec<3>::Zero();
-    n3.template head<Dim>() = nrm;
     const double mu = wall.friction_coefficient;
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-      const double distance = (p.position[i] - wall.origin).dot(nrm);
-      if (distance > dx) continue;
-      const double normal_force = -n3.dot(p.stress[i] * n3) * face;
-      if (normal_force <= 0.0) continue;
+      const double normal = p.wall_normal_acceleration[i];
+      if (normal <= 0.0) continue;
       const Vec<Dim> v_rel = p.velocity[i] - wall.velocity;
       const Vec<Dim> a = p.acceleration[i];
       const Vec<Dim> trial = (v_rel - v_rel.dot(nrm) * nrm) + dt * (a - a.dot(nrm) * nrm);
       const double trial_speed = trial.norm();
-      const double limit = mu * normal_force / p.mass[i];  // largest friction deceleration
+      const double limit = mu * normal;  // largest friction deceleration
       if (trial_speed <= limit * dt) {
         p.acceleration[i] -= trial / dt;
       } else {

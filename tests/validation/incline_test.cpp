@@ -44,9 +44,7 @@ TEST(Incline, BlockStaysAtRestWhenTanThetaIsBelowMu) {
   EXPECT_LT(std::abs(last.block_velocity), 1e-3);
 }
 
-// Sliding with Coulomb friction does not yet reach g (sin theta - mu cos theta): the block settles
-// to a constant speed that scales with 1 / (wave speed). Kept here, disabled, as the open case.
-TEST(Incline, DISABLED_SlidingBlockDeceleratesByMuGCosTheta) {
+TEST(Incline, SlidingBlockDeceleratesByMuGCosTheta) {
   const auto out = run_case_file<2>("validation/incline_block.toml");
   ASSERT_EQ(out.result.status, "completed");
   const double expected = 9.81 * (std::sin(30.0 * kDegree) - 0.3 * std::cos(30.0 * kDegree));
