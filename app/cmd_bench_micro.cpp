@@ -19,9 +19,9 @@
 
 #include "app/command_status.hpp"
 #include "app/exit_codes.hpp"
-#include "solver/scenario/atomic_write.hpp"
 #include "solver/micro/mesostructure.hpp"
 #include "solver/micro/rve.hpp"
+#include "solver/scenario/atomic_write.hpp"
 
 namespace mesosph::app {
 namespace {

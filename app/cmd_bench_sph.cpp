@@ -37,8 +37,8 @@ struct BenchRow {
 };
 
 template <int Dim>
-BenchRow measure_throughput(const scenario::CaseConfig& base, double target_particles, int threads, int steps,
-               int repeats, const std::filesystem::path& scratch) {
+BenchRow measure_throughput(const scenario::CaseConfig& base, double target_particles, int threads,
+                            int steps, int repeats, const std::filesystem::path& scratch) {
   scenario::CaseConfig c = base;
   c.dimension = Dim;
   const auto& g = c.geometry;
@@ -55,7 +55,8 @@ BenchRow measure_throughput(const scenario::CaseConfig& base, double target_part
     const sph::StepTimings before = sim.timings();
     const auto t0 = std::chrono::steady_clock::now();
     for (int s = 0; s < steps; ++s) sim.step();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     row.particles = sim.scene().particles.size();
     rates.push_back(static_cast<double>(steps) * static_cast<double>(row.particles) / wall);
     const sph::StepTimings& after = sim.timings();
@@ -83,13 +84,16 @@ BenchRow measure_throughput(const scenario::CaseConfig& base, double target_part
 void register_bench_sph(CLI::App& bench) {
   auto o = std::make_shared<BenchOptions>();
   CLI::App* cmd = bench.add_subcommand(
-      "sph", "Dam-break throughput (particle-steps/s) at 1e4 and 1e5 particles in 2D and 1e5 in "
-             "3D, on 1 and 2 threads, split into neighbour search, interactions, stress update, "
-             "integration and output");
+      "sph",
+      "Dam-break throughput (particle-steps/s) at 1e4 and 1e5 particles in 2D and 1e5 in "
+      "3D, on 1 and 2 threads, split into neighbour search, interactions, stress update, "
+      "integration and output");
   cmd->add_option("--out", o->out_dir, "Directory for sph.json");
   cmd->add_option("--case", o->case_file, "Dam-break case to scale");
-  cmd->add_option("--steps", o->steps, "Timed steps per configuration")->check(CLI::Range(1, 100000));
-  cmd->add_option("--repeats", o->repeats, "Repeats (the median is reported)")->check(CLI::Range(1, 99));
+  cmd->add_option("--steps", o->steps, "Timed steps per configuration")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--repeats", o->repeats, "Repeats (the median is reported)")
+      ->check(CLI::Range(1, 99));
   cmd->callback([o] {
     try {
       const auto base = scenario::read_case_file(o->case_file);
@@ -106,7 +110,8 @@ void register_bench_sph(CLI::App& bench) {
       }
       std::filesystem::remove_all(scratch);
       std::printf("%-4s %9s %7s %14s %11s %11s %11s %11s %11s\n", "dim", "particles", "threads",
-                  "part-steps/s", "search ms", "interact ms", "stress ms", "integr. ms", "output ms");
+                  "part-steps/s", "search ms", "interact ms", "stress ms", "integr. ms",
+                  "output ms");
       std::string json = "[\n";
       for (std::size_t k = 0; k < rows.size(); ++k) {
         const auto& r = rows[k];

@@ -14,8 +14,8 @@
 
 #include "app/command_status.hpp"
 #include "app/exit_codes.hpp"
-#include "solver/scenario/atomic_write.hpp"
 #include "solver/micro/element_test.hpp"
+#include "solver/scenario/atomic_write.hpp"
 
 #ifdef MESOSPH_HAVE_VIZ
 #include "viz/line_chart.hpp"

@@ -61,14 +61,16 @@ std::string summary_json(const scenario::CaseConfig& c, const scenario::RunResul
 template <int Dim>
 int run(const scenario::CaseConfig& config, const std::filesystem::path& out, int threads) {
   Console console;
-  console.line("mesosph " MESOSPH_VERSION ": case " + config.name + " (" + config.file.string() + ")");
+  console.line("mesosph " MESOSPH_VERSION ": case " + config.name + " (" + config.file.string() +
+               ")");
   auto built = scenario::build_scene<Dim>(config);
   char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "%dD %s, %zu particles, %zu wall particles, spacing %.4g m, material %s, %d threads",
-                Dim, Dim == 2 ? "plane strain" : "", built.scene.particles.size(),
-                built.scene.wall_particles.size(), config.sph.spacing,
-                built.scene.material->name().c_str(), threads);
+  std::snprintf(
+      buf, sizeof buf,
+      "%dD %s, %zu particles, %zu wall particles, spacing %.4g m, material %s, %d threads", Dim,
+      Dim == 2 ? "plane strain" : "", built.scene.particles.size(),
+      built.scene.wall_particles.size(), config.sph.spacing, built.scene.material->name().c_str(),
+      threads);
   console.line(buf);
   sph::Simulation<Dim> sim(std::move(built.scene));
   scenario::SeriesWriter<Dim> series(out / "series.csv", config.kind);
@@ -104,8 +106,9 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
   console.line(buf);
   std::snprintf(buf, sizeof buf, "run-out %.4g m, [L] = %.4g, [H] = %.4g, at rest %s",
                 m.front_x - config.geometry.column_offset, m.L_norm, m.H_norm,
-                result.time_to_rest >= 0 ? ("from t = " + std::to_string(result.time_to_rest) + " s").c_str()
-                                         : "not reached");
+                result.time_to_rest >= 0
+                    ? ("from t = " + std::to_string(result.time_to_rest) + " s").c_str()
+                    : "not reached");
   console.line(buf);
   if (config.kind == scenario::CaseKind::dam_break) {
     std::snprintf(buf, sizeof buf, "dam break: T = %.3g, Z = %.3g, eta = %.3g", m.T, m.Z, m.eta);
@@ -140,12 +143,13 @@ void register_run_command(CLI::App& app) {
     }
     if (options->threads > 0) omp_set_num_threads(options->threads);
     const int threads = omp_get_max_threads();
-    const std::filesystem::path out =
-        options->out_dir.empty() ? std::filesystem::path("out") / config.name
-                                 : std::filesystem::path(options->out_dir);
+    const std::filesystem::path out = options->out_dir.empty()
+                                          ? std::filesystem::path("out") / config.name
+                                          : std::filesystem::path(options->out_dir);
     try {
       std::filesystem::create_directories(out);
-      set_exit_code(config.dimension == 2 ? run<2>(config, out, threads) : run<3>(config, out, threads));
+      set_exit_code(config.dimension == 2 ? run<2>(config, out, threads)
+                                          : run<3>(config, out, threads));
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << "\n";
       set_exit_code(kExitFailure);

@@ -1,6 +1,7 @@
 #pragma once
 // What a run tells its user: log lines (also kept for log.txt) and, on a terminal, a progress bar
-// with simulated time, steps, speed and ETA. Off a terminal the bar becomes a plain line every 10 %.
+// with simulated time, steps, speed and ETA. Off a terminal the bar becomes a plain line every 10
+// %.
 #include <chrono>
 #include <string>
 

@@ -1,6 +1,5 @@
 // mesosph: multi-scale (SPH + 3D-H) granular column collapse, headless.
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 
 #include "app/cmd_bench_sph.hpp"

@@ -22,7 +22,8 @@ class ParticleWriter final : public scenario::RunObserver<Dim> {
     viz::PointCloud cloud;
     cloud.xyz.assign(3 * n, 0.0);
     cloud.arrays.reserve(9);  // the references below must stay valid
-    auto field = [&](const char* name, int components, viz::ArrayType type) -> std::vector<double>& {
+    auto field = [&](const char* name, int components,
+                     viz::ArrayType type) -> std::vector<double>& {
       cloud.arrays.push_back({name, components, type, std::vector<double>(n * components, 0.0)});
       return cloud.arrays.back().values;
     };
@@ -75,7 +76,9 @@ std::unique_ptr<scenario::RunObserver<Dim>> make_particle_writer(const std::file
 }
 #endif
 
-template std::unique_ptr<scenario::RunObserver<2>> make_particle_writer<2>(const std::filesystem::path&);
-template std::unique_ptr<scenario::RunObserver<3>> make_particle_writer<3>(const std::filesystem::path&);
+template std::unique_ptr<scenario::RunObserver<2>> make_particle_writer<2>(
+    const std::filesystem::path&);
+template std::unique_ptr<scenario::RunObserver<3>> make_particle_writer<3>(
+    const std::filesystem::path&);
 
 }  // namespace mesosph::app

@@ -4,4 +4,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh ci
+# The 3D-H kernel must vectorise (AVX-512 here): counted in the object code, not assumed.
+if grep -qw avx512f /proc/cpuinfo; then
+  cmake --build --preset ci --target mesosph_micro_vec_check
+fi
 ctest --preset ci -j 2 --timeout 1200

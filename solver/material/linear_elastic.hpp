@@ -5,9 +5,9 @@
 namespace mesosph::material {
 
 struct ElasticParameters {
-  double density = 2000.0;        // kg/m^3
-  double young_modulus = 5.0e6;   // Pa
-  double poisson_ratio = 0.3;     // -
+  double density = 2000.0;       // kg/m^3
+  double young_modulus = 5.0e6;  // Pa
+  double poisson_ratio = 0.3;    // -
   double bulk_modulus() const { return young_modulus / (3.0 * (1.0 - 2.0 * poisson_ratio)); }
   double shear_modulus() const { return young_modulus / (2.0 * (1.0 + poisson_ratio)); }
   // P-wave (constrained) modulus K + 4G/3: the fastest wave speed is sqrt(M / rho).

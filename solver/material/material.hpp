@@ -1,11 +1,10 @@
 #pragma once
 // The constitutive seam: every material the SPH solver can carry sits behind this interface.
 // Stresses and strains are tension-positive, 3x3 (plane strain keeps the out-of-plane components).
+#include <Eigen/Dense>
 #include <memory>
 #include <span>
 #include <string>
-
-#include <Eigen/Dense>
 
 namespace mesosph::material {
 

@@ -1,13 +1,14 @@
 #pragma once
-// Weakly compressible fluid: Tait equation of state p = B ((rho / rho0)^gamma - 1), B = rho0 c0^2 / gamma
-// (Monaghan 1994). The stress is -p I; shear dissipation comes from the artificial viscosity (Eq. 6).
+// Weakly compressible fluid: Tait equation of state p = B ((rho / rho0)^gamma - 1), B = rho0 c0^2 /
+// gamma (Monaghan 1994). The stress is -p I; shear dissipation comes from the artificial viscosity
+// (Eq. 6).
 #include "solver/material/material.hpp"
 
 namespace mesosph::material {
 
 struct TaitFluidParameters {
-  double density = 1000.0;     // rho0, kg/m^3
-  double sound_speed = 30.0;   // c0, m/s: about 10x the fastest flow speed keeps |drho/rho| < 1 %
+  double density = 1000.0;    // rho0, kg/m^3
+  double sound_speed = 30.0;  // c0, m/s: about 10x the fastest flow speed keeps |drho/rho| < 1 %
   double gamma = 7.0;
 };
 

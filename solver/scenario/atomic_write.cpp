@@ -1,9 +1,8 @@
 #include "solver/scenario/atomic_write.hpp"
 
-#include <fstream>
-
 #include <unistd.h>
 
+#include <fstream>
 #include <stdexcept>
 #include <string>
 

@@ -26,15 +26,15 @@ struct GeometryConfig {
   bool back_wall = true;
   bool right_wall = false;
   GateMode gate = GateMode::lift;
-  double gate_speed = 1.0;     // m/s (paper section 3.1)
+  double gate_speed = 1.0;  // m/s (paper section 3.1)
 };
 
 enum class FloorCondition { coulomb, no_slip, free_slip };
 
 struct FloorConfig {
   FloorCondition condition = FloorCondition::coulomb;
-  double friction = 0.3;       // Coulomb coefficient mu (paper section 3.1)
-  double incline_deg = 0.0;    // gravity tilted by this angle: a floor inclined at it
+  double friction = 0.3;     // Coulomb coefficient mu (paper section 3.1)
+  double incline_deg = 0.0;  // gravity tilted by this angle: a floor inclined at it
 };
 
 struct MaterialConfig {
@@ -56,8 +56,8 @@ struct SettlingConfig {
 };
 
 struct OutputConfig {
-  double interval = 0.01;      // s between output frames
-  bool particles = true;       // write particles.pvd + .vtp
+  double interval = 0.01;             // s between output frames
+  bool particles = true;              // write particles.pvd + .vtp
   double rest_kinetic_energy = 1e-6;  // at rest: kinetic energy / (M g Hi) below this
 };
 

@@ -9,7 +9,8 @@ class CaseError : public std::runtime_error {
  public:
   CaseError(const std::string& file, const std::string& key, const std::string& message)
       : std::runtime_error(file + (key.empty() ? "" : ": " + key) + ": " + message),
-        file_(file), key_(key) {}
+        file_(file),
+        key_(key) {}
   const std::string& file() const { return file_; }
   const std::string& key() const { return key_; }
 

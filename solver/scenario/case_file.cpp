@@ -9,8 +9,8 @@ namespace mesosph::scenario {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-const std::vector<std::string> kSections = {"case", "geometry", "floor", "material", "sph",
-                                            "initial_stress", "settling", "output"};
+const std::vector<std::string> kSections = {"case", "geometry",       "floor",    "material",
+                                            "sph",  "initial_stress", "settling", "output"};
 
 const toml::table* section(const toml::table& root, const std::string& file,
                            const std::string& name) {
@@ -67,9 +67,9 @@ CaseConfig read(const toml::table& root, const std::string& file) {
     auto& g = c.geometry;
     g.column_length = t.number("column_length", std::nullopt, 0.0, 1e3, true);
     g.column_height = t.number("column_height", std::nullopt, 0.0, 1e3, true);
-    g.column_width = t.number("column_width", c.dimension == 3 ? std::optional<double>()
-                                                               : std::optional<double>(0.05),
-                              0.0, 1e3, true);
+    g.column_width = t.number(
+        "column_width", c.dimension == 3 ? std::optional<double>() : std::optional<double>(0.05),
+        0.0, 1e3, true);
     g.column_offset = t.number("column_offset", 0.0, 0.0, 1e3);
     g.tank_length = t.number("tank_length", std::nullopt, 0.0, 1e4, true);
     g.tank_height = t.number("tank_height", 2.0 * g.column_height, 0.0, 1e4, true);
@@ -80,10 +80,10 @@ CaseConfig read(const toml::table& root, const std::string& file) {
     g.gate_speed = t.number("gate_speed", 1.0, 0.0, 1e3, true);
     t.reject_unknown_keys();
     if (g.column_offset + g.column_length > g.tank_length)
-      throw CaseError(file, "geometry.tank_length",
-                      "the column (offset + length = " +
-                          std::to_string(g.column_offset + g.column_length) +
-                          " m) does not fit on the floor");
+      throw CaseError(
+          file, "geometry.tank_length",
+          "the column (offset + length = " + std::to_string(g.column_offset + g.column_length) +
+              " m) does not fit on the floor");
     if (g.column_height > g.tank_height)
       throw CaseError(file, "geometry.tank_height", "lower than the column height");
   }
@@ -102,7 +102,8 @@ CaseConfig read(const toml::table& root, const std::string& file) {
   {
     ValidatedTable t(file, "material", section(root, file, "material"));
     if (!t.present()) throw CaseError(file, "material", "missing section [material]");
-    const auto model = t.choice("model", std::nullopt, {"tait_fluid", "linear_elastic", "drucker_prager"});
+    const auto model =
+        t.choice("model", std::nullopt, {"tait_fluid", "linear_elastic", "drucker_prager"});
     auto& m = c.material;
     m.model = model == "tait_fluid"       ? MaterialModel::tait_fluid
               : model == "linear_elastic" ? MaterialModel::linear_elastic
@@ -140,14 +141,16 @@ CaseConfig read(const toml::table& root, const std::string& file) {
     t.reject_unknown_keys();
     const double smallest = std::min(c.geometry.column_length, c.geometry.column_height);
     if (s.spacing > smallest / 2.0)
-      throw CaseError(file, "sph.spacing",
-                      std::to_string(s.spacing) + " m leaves fewer than 2 particles across the column");
+      throw CaseError(
+          file, "sph.spacing",
+          std::to_string(s.spacing) + " m leaves fewer than 2 particles across the column");
     const double width = c.dimension == 3 ? c.geometry.column_width : smallest;
-    const double cells = (c.geometry.column_length / s.spacing) * (c.geometry.column_height / s.spacing) *
+    const double cells = (c.geometry.column_length / s.spacing) *
+                         (c.geometry.column_height / s.spacing) *
                          (c.dimension == 3 ? width / s.spacing : 1.0);
     if (cells > 5e7)
-      throw CaseError(file, "sph.spacing", "gives " + std::to_string(cells) +
-                                               " particles, more than the 5e7 allowed");
+      throw CaseError(file, "sph.spacing",
+                      "gives " + std::to_string(cells) + " particles, more than the 5e7 allowed");
   }
   {
     ValidatedTable t(file, "initial_stress", section(root, file, "initial_stress"));
@@ -184,8 +187,8 @@ CaseConfig parse_case(const std::string& text, const std::string& file_name,
   } catch (const toml::parse_error& e) {
     std::ostringstream where;
     where << "line " << e.source().begin.line << ", column " << e.source().begin.column;
-    throw CaseError(file_name, "", "not valid TOML at " + where.str() + ": " +
-                                       std::string(e.description()));
+    throw CaseError(file_name, "",
+                    "not valid TOML at " + where.str() + ": " + std::string(e.description()));
   }
   for (const auto& o : overrides) apply_override(root, file_name, o);
   return read(root, file_name);

@@ -76,8 +76,7 @@ RunResult run_case(const CaseConfig& config, sph::Simulation<Dim>& sim,
       if (sim.steps() % 64 == 0) report(false);
     }
     if (result.final_metrics.t < sim.time()) output();
-    result.time_to_rest =
-        sim.energy().kinetic <= rest_energy ? last_moving : -1.0;
+    result.time_to_rest = sim.energy().kinetic <= rest_energy ? last_moving : -1.0;
   } catch (const sph::InstabilityError& e) {
     result.status = std::string("unstable: ") + e.what();
     result.unstable = true;
@@ -87,9 +86,9 @@ RunResult run_case(const CaseConfig& config, sph::Simulation<Dim>& sim,
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.particle_steps_per_s =
-      result.wall_time_s > 0.0 ? static_cast<double>(result.steps) * static_cast<double>(p.size()) /
-                                     result.wall_time_s
-                               : 0.0;
+      result.wall_time_s > 0.0
+          ? static_cast<double>(result.steps) * static_cast<double>(p.size()) / result.wall_time_s
+          : 0.0;
   result.failure_surface_angle_deg =
       failure_surface_angle_deg<Dim>(config, sim.scene().particles, 0.5 * config.sph.spacing);
   result.timings = sim.timings();

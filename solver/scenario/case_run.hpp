@@ -20,7 +20,7 @@ class RunObserver {
 };
 
 struct RunProgress {
-  double time = 0.0;       // s since release (negative while settling)
+  double time = 0.0;  // s since release (negative while settling)
   double end_time = 0.0;
   std::uint64_t steps = 0;
   double dt = 0.0;
@@ -31,8 +31,8 @@ struct RunResult {
   std::string status = "completed";  // or the reason the run stopped
   bool unstable = false;
   ColumnMetrics final_metrics;
-  double time_to_rest = -1.0;        // s after release; < 0: not at rest by the end
-  double settling_residual = 0.0;    // kinetic energy / (M g Hi) at the end of stage 1
+  double time_to_rest = -1.0;      // s after release; < 0: not at rest by the end
+  double settling_residual = 0.0;  // kinetic energy / (M g Hi) at the end of stage 1
   std::uint64_t steps = 0;
   std::uint64_t settling_steps = 0;
   double wall_time_s = 0.0;

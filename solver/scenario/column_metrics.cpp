@@ -55,7 +55,8 @@ double failure_surface_angle_deg(const CaseConfig& config, const sph::ParticleSe
     if ((p.position[i] - p.initial_position[i]).norm() > threshold) continue;
     const long row = std::lround(p.initial_position[i][1] / dx - 0.5);
     auto it = edge.find(row);
-    if (it == edge.end() || p.initial_position[i][0] > it->second) edge[row] = p.initial_position[i][0];
+    if (it == edge.end() || p.initial_position[i][0] > it->second)
+      edge[row] = p.initial_position[i][0];
   }
   if (edge.size() < 3) return std::numeric_limits<double>::quiet_NaN();
   // Least-squares line x = a + b y through the edge points; angle of the surface from horizontal.
@@ -63,7 +64,10 @@ double failure_surface_angle_deg(const CaseConfig& config, const sph::ParticleSe
   const double k = static_cast<double>(edge.size());
   for (const auto& [row, x] : edge) {
     const double y = (static_cast<double>(row) + 0.5) * dx;
-    sy += y; sx += x; syy += y * y; sxy += x * y;
+    sy += y;
+    sx += x;
+    syy += y * y;
+    sxy += x * y;
   }
   const double b = (k * sxy - sx * sy) / (k * syy - sy * sy);
   return std::atan2(1.0, -b) * 180.0 / std::numbers::pi;

@@ -9,17 +9,18 @@
 namespace mesosph::scenario {
 
 struct ColumnMetrics {
-  double t = 0.0;         // s since release
-  double t_norm = 0.0;    // [t] = t / sqrt(Hi / g)
-  double front_x = 0.0;   // leading edge, m from x = 0
-  double height = 0.0;    // top of the deposit, m
-  double L_norm = 0.0;    // [L] = (Lf - Li) / Li
-  double H_norm = 0.0;    // [H] = Hf / Li
+  double t = 0.0;               // s since release
+  double t_norm = 0.0;          // [t] = t / sqrt(Hi / g)
+  double front_x = 0.0;         // leading edge, m from x = 0
+  double height = 0.0;          // top of the deposit, m
+  double L_norm = 0.0;          // [L] = (Lf - Li) / Li
+  double H_norm = 0.0;          // [H] = Hf / Li
   double kinetic_energy = 0.0;  // J (per metre of thickness in plane strain)
   double active_fraction = 1.0;
   std::uint64_t step = 0;
   double dt = 0.0;
-  // Dam break (Martin & Moyce 1952): T = t sqrt(2 g / a), Z = front / a, eta = residual height / 2a.
+  // Dam break (Martin & Moyce 1952): T = t sqrt(2 g / a), Z = front / a, eta = residual height /
+  // 2a.
   double T = 0.0, Z = 0.0, eta = 0.0;
   // Block on an incline: mean displacement and velocity along the slope.
   double block_displacement = 0.0, block_velocity = 0.0;

@@ -14,17 +14,27 @@ class JsonObject {
  public:
   JsonObject& add(const std::string& key, double value) {
     std::ostringstream s;
-    if (std::isfinite(value)) s << std::setprecision(10) << value;
-    else s << "null";  // JSON has no NaN or infinity
+    if (std::isfinite(value))
+      s << std::setprecision(10) << value;
+    else
+      s << "null";  // JSON has no NaN or infinity
     return raw(key, s.str());
   }
-  JsonObject& add(const std::string& key, std::int64_t value) { return raw(key, std::to_string(value)); }
-  JsonObject& add(const std::string& key, std::uint64_t value) { return raw(key, std::to_string(value)); }
+  JsonObject& add(const std::string& key, std::int64_t value) {
+    return raw(key, std::to_string(value));
+  }
+  JsonObject& add(const std::string& key, std::uint64_t value) {
+    return raw(key, std::to_string(value));
+  }
   JsonObject& add(const std::string& key, int value) { return raw(key, std::to_string(value)); }
   JsonObject& add(const std::string& key, bool value) { return raw(key, value ? "true" : "false"); }
-  JsonObject& add(const std::string& key, const std::string& value) { return raw(key, quote(value)); }
+  JsonObject& add(const std::string& key, const std::string& value) {
+    return raw(key, quote(value));
+  }
   JsonObject& add(const std::string& key, const char* value) { return raw(key, quote(value)); }
-  JsonObject& add(const std::string& key, const JsonObject& nested) { return raw(key, nested.str(2)); }
+  JsonObject& add(const std::string& key, const JsonObject& nested) {
+    return raw(key, nested.str(2));
+  }
 
   std::string str(int indent = 0) const {
     const std::string pad(static_cast<std::size_t>(indent) + 2, ' ');
@@ -40,10 +50,18 @@ class JsonObject {
     std::string out = "\"";
     for (char c : s) {
       switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\t': out += "\\t"; break;
+        case '"':
+          out += "\\\"";
+          break;
+        case '\\':
+          out += "\\\\";
+          break;
+        case '\n':
+          out += "\\n";
+          break;
+        case '\t':
+          out += "\\t";
+          break;
         default:
           if (static_cast<unsigned char>(c) < 0x20) {
             char buf[8];

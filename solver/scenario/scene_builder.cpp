@@ -11,7 +11,8 @@ namespace mesosph::scenario {
 
 std::shared_ptr<material::Material> make_material(const MaterialConfig& config) {
   switch (config.model) {
-    case MaterialModel::tait_fluid: return std::make_shared<material::TaitFluid>(config.fluid);
+    case MaterialModel::tait_fluid:
+      return std::make_shared<material::TaitFluid>(config.fluid);
     case MaterialModel::linear_elastic:
       return std::make_shared<material::LinearElastic>(config.solid.elastic);
     case MaterialModel::drucker_prager:
@@ -23,7 +24,8 @@ std::shared_ptr<material::Material> make_material(const MaterialConfig& config) 
 double lateral_ratio(const CaseConfig& config) {
   if (config.initial_stress.lateral_ratio >= 0.0) return config.initial_stress.lateral_ratio;
   switch (config.material.model) {
-    case MaterialModel::tait_fluid: return 1.0;
+    case MaterialModel::tait_fluid:
+      return 1.0;
     case MaterialModel::linear_elastic: {
       const double nu = config.material.solid.elastic.poisson_ratio;
       return nu / (1.0 - nu);
@@ -54,7 +56,8 @@ template <int Dim>
 void fill_wall_box(sph::Scene<Dim>& scene, int wall, const sph::Vec<Dim>& lo,
                    const sph::Vec<Dim>& hi, double dx) {
   std::array<int, 3> n{1, 1, 1};
-  for (int d = 0; d < Dim; ++d) n[d] = std::max(0, static_cast<int>(std::lround((hi[d] - lo[d]) / dx)));
+  for (int d = 0; d < Dim; ++d)
+    n[d] = std::max(0, static_cast<int>(std::lround((hi[d] - lo[d]) / dx)));
   auto& w = scene.wall_particles;
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
@@ -139,25 +142,31 @@ BuiltScene<Dim> build_scene(const CaseConfig& config) {
   if (config.floor.condition == FloorCondition::no_slip) floor_law = sph::WallFriction::no_slip;
   if (config.floor.condition == FloorCondition::coulomb && config.floor.friction > 0.0)
     floor_law = sph::WallFriction::coulomb;
-  const int floor = add_wall(scene, "floor", vec(0, 1, 0), vec(0, 0, 0), floor_law, config.floor.friction);
+  const int floor =
+      add_wall(scene, "floor", vec(0, 1, 0), vec(0, 0, 0), floor_law, config.floor.friction);
   fill_wall_box(scene, floor, vec(x_lo, -t, 0), vec(x_hi, 0, width), dx);
   if (g.back_wall) {
-    const int w = add_wall(scene, "back_wall", vec(1, 0, 0), vec(0, 0, 0), sph::WallFriction::frictionless, 0.0);
+    const int w = add_wall(scene, "back_wall", vec(1, 0, 0), vec(0, 0, 0),
+                           sph::WallFriction::frictionless, 0.0);
     fill_wall_box(scene, w, vec(-t, 0, 0), vec(0, top, width), dx);
   }
   if (g.right_wall) {
-    const int w = add_wall(scene, "right_wall", vec(-1, 0, 0), vec(g.tank_length, 0, 0), sph::WallFriction::frictionless, 0.0);
+    const int w = add_wall(scene, "right_wall", vec(-1, 0, 0), vec(g.tank_length, 0, 0),
+                           sph::WallFriction::frictionless, 0.0);
     fill_wall_box(scene, w, vec(g.tank_length, 0, 0), vec(g.tank_length + t, top, width), dx);
   }
   if (g.gate != GateMode::none) {
     const double x0 = g.column_offset + nx * dx;
-    built.gate_wall = add_wall(scene, "gate", vec(-1, 0, 0), vec(x0, 0, 0), sph::WallFriction::frictionless, 0.0);
+    built.gate_wall =
+        add_wall(scene, "gate", vec(-1, 0, 0), vec(x0, 0, 0), sph::WallFriction::frictionless, 0.0);
     fill_wall_box(scene, built.gate_wall, vec(x0, 0, 0), vec(x0 + t, height + t, width), dx);
   }
   if constexpr (Dim == 3) {
-    const int front = add_wall(scene, "side_wall_front", vec(0, 0, 1), vec(0, 0, 0), sph::WallFriction::frictionless, 0.0);
+    const int front = add_wall(scene, "side_wall_front", vec(0, 0, 1), vec(0, 0, 0),
+                               sph::WallFriction::frictionless, 0.0);
     fill_wall_box(scene, front, vec(x_lo, -t, -t), vec(x_hi, top, 0), dx);
-    const int back = add_wall(scene, "side_wall_back", vec(0, 0, -1), vec(0, 0, width), sph::WallFriction::frictionless, 0.0);
+    const int back = add_wall(scene, "side_wall_back", vec(0, 0, -1), vec(0, 0, width),
+                              sph::WallFriction::frictionless, 0.0);
     fill_wall_box(scene, back, vec(x_lo, -t, width), vec(x_hi, top, width + t), dx);
   }
   scene.wall_particles.volume = volume;

@@ -18,9 +18,9 @@ SeriesWriter<Dim>::SeriesWriter(std::filesystem::path file, CaseKind kind)
 template <int Dim>
 void SeriesWriter<Dim>::on_output(const sph::Simulation<Dim>&, const ColumnMetrics& m) {
   char row[512];
-  std::snprintf(row, sizeof row, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%llu,%.6g", m.t,
-                m.t_norm, m.front_x, m.height, m.L_norm, m.H_norm, m.kinetic_energy,
-                m.active_fraction, static_cast<unsigned long long>(m.step), m.dt);
+  std::snprintf(row, sizeof row, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%llu,%.6g", m.t, m.t_norm,
+                m.front_x, m.height, m.L_norm, m.H_norm, m.kinetic_energy, m.active_fraction,
+                static_cast<unsigned long long>(m.step), m.dt);
   text_ += row;
   if (kind_ == CaseKind::dam_break) {
     std::snprintf(row, sizeof row, ",%.9g,%.9g,%.9g", m.T, m.Z, m.eta);

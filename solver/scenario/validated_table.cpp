@@ -17,13 +17,20 @@ std::string range_text(double min, double max, bool min_exclusive) {
 }
 std::string type_name(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::table: return "a table";
-    default: return "a date or time";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::table:
+      return "a table";
+    default:
+      return "a date or time";
   }
 }
 }  // namespace
@@ -52,7 +59,8 @@ double ValidatedTable::number(const std::string& key, std::optional<double> fall
   if (!std::isfinite(v)) fail(key, "must be finite, got " + format_number(v));
   const bool below = min_exclusive ? !(v > min) : !(v >= min);
   if (below || v > max)
-    fail(key, format_number(v) + " is out of range; allowed " + range_text(min, max, min_exclusive));
+    fail(key,
+         format_number(v) + " is out of range; allowed " + range_text(min, max, min_exclusive));
   return v;
 }
 
@@ -60,7 +68,8 @@ int ValidatedTable::integer(const std::string& key, std::optional<int> fallback,
   const toml::node* n = lookup(key);
   if (!n) {
     if (!fallback)
-      fail(key, "missing; give an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+      fail(key, "missing; give an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
+                    "]");
     return *fallback;
   }
   auto i = n->as_integer();
@@ -119,9 +128,12 @@ std::vector<double> ValidatedTable::numbers(const std::string& key, std::vector<
   std::vector<double> out;
   for (const auto& e : *a) {
     double v;
-    if (auto d = e.as_floating_point()) v = d->get();
-    else if (auto i = e.as_integer()) v = static_cast<double>(i->get());
-    else fail(key, "must hold numbers only, found " + type_name(e));
+    if (auto d = e.as_floating_point())
+      v = d->get();
+    else if (auto i = e.as_integer())
+      v = static_cast<double>(i->get());
+    else
+      fail(key, "must hold numbers only, found " + type_name(e));
     if (!std::isfinite(v) || v < min || v > max)
       fail(key, "element " + format_number(v) + " is out of range; allowed " +
                     range_text(min, max, false));

@@ -1,13 +1,13 @@
 #pragma once
 // Typed, range-checked access to one table of a TOML case file. Every key read is recorded, so
 // that whatever is left at the end is reported as unknown (a typo must not pass silently).
+#include <toml++/toml.h>
+
 #include <limits>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "solver/scenario/case_error.hpp"
 

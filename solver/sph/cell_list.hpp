@@ -42,8 +42,7 @@ class CellList {
           if (cy < 0 || cy >= counts_[1]) continue;
           const int x0 = std::max(c[0] - 1, 0), x1 = std::min(c[0] + 1, counts_[0] - 1);
           if (x0 > x1) continue;
-          const std::size_t row =
-              (static_cast<std::size_t>(cz) * counts_[1] + cy) * counts_[0];
+          const std::size_t row = (static_cast<std::size_t>(cz) * counts_[1] + cy) * counts_[0];
           scan(cell_start_[row + x0], cell_start_[row + x1 + 1], x, r2, visit);
         }
       }
@@ -72,10 +71,10 @@ class CellList {
   Vec<Dim> origin_ = Vec<Dim>::Zero();
   double inv_cell_size_ = 1.0;
   std::array<int, Dim> counts_{};
-  std::vector<std::uint32_t> cell_start_;     // size cells + 1
-  std::vector<std::uint32_t> sorted_index_;   // original index of the k-th sorted point
-  std::vector<Vec<Dim>> sorted_position_;     // positions in sorted order
-  std::vector<std::uint32_t> cell_of_;        // scratch: cell of each point
+  std::vector<std::uint32_t> cell_start_;    // size cells + 1
+  std::vector<std::uint32_t> sorted_index_;  // original index of the k-th sorted point
+  std::vector<Vec<Dim>> sorted_position_;    // positions in sorted order
+  std::vector<std::uint32_t> cell_of_;       // scratch: cell of each point
 };
 
 }  // namespace mesosph::sph

@@ -11,7 +11,10 @@ class InstabilityError : public std::runtime_error {
   InstabilityError(double time, std::uint64_t step, std::int64_t particle, std::string quantity,
                    std::string detail)
       : std::runtime_error(format(time, step, particle, quantity, detail)),
-        time_(time), step_(step), particle_(particle), quantity_(std::move(quantity)) {}
+        time_(time),
+        step_(step),
+        particle_(particle),
+        quantity_(std::move(quantity)) {}
   double time() const { return time_; }
   std::uint64_t step() const { return step_; }
   std::int64_t particle() const { return particle_; }

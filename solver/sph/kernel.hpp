@@ -10,7 +10,9 @@ template <int Dim>
 class CubicSplineKernel {
  public:
   explicit CubicSplineKernel(double smoothing_length)
-      : h_(smoothing_length), inv_h_(1.0 / smoothing_length), sigma_(normalisation(smoothing_length)) {}
+      : h_(smoothing_length),
+        inv_h_(1.0 / smoothing_length),
+        sigma_(normalisation(smoothing_length)) {}
 
   double smoothing_length() const { return h_; }
   double support_radius() const { return 2.0 * h_; }
@@ -40,9 +42,7 @@ class CubicSplineKernel {
     return sigma_ * dw_dq * inv_h_ / r;
   }
 
-  Vec<Dim> gradient(const Vec<Dim>& x_ij) const {
-    return x_ij * derivative_over_r(x_ij.norm());
-  }
+  Vec<Dim> gradient(const Vec<Dim>& x_ij) const { return x_ij * derivative_over_r(x_ij.norm()); }
 
  private:
   static double normalisation(double h) {

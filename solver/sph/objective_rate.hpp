@@ -2,9 +2,8 @@
 // Objective stress rates. Green-Naghdi (Eq. 36): the stress is updated in the frame that rotates
 // with R from the polar decomposition F = R U. Jaumann: the frame rotates with the spin W, through
 // the Hughes-Winget increment Q = (I - W dt/2)^-1 (I + W dt/2), exactly orthogonal.
-#include <cmath>
-
 #include <Eigen/SVD>
+#include <cmath>
 
 #include "solver/sph/vector_types.hpp"
 

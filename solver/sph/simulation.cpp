@@ -53,8 +53,9 @@ Simulation<Dim>::Simulation(Scene<Dim> scene)
     const auto& p = scene_.particles;
     mass += p.mass[i];
     const double c = scene_.material->wave_speed(p.density[i]);
-    start_energy += 0.5 * p.mass[i] * p.velocity[i].squaredNorm() +
-                    p.mass[i] * p.stress[i].squaredNorm() / (2.0 * p.density[i] * p.density[i] * c * c);
+    start_energy +=
+        0.5 * p.mass[i] * p.velocity[i].squaredNorm() +
+        p.mass[i] * p.stress[i].squaredNorm() / (2.0 * p.density[i] * p.density[i] * c * c);
   }
   const double size = (scene_.domain_max - scene_.domain_min).norm();
   energy_budget_ = 2.0 * start_energy + mass * scene_.gravity.norm() * size + 1e-300;
@@ -112,7 +113,8 @@ void Simulation<Dim>::build_neighbour_lists() {
   material_cells_.build(scene_.particles.position, cell);
   const auto& w = scene_.wall_particles;
   bool moving = false;
-  for (const auto& wall : scene_.walls) moving = moving || (wall.active && wall.velocity.squaredNorm() > 0.0);
+  for (const auto& wall : scene_.walls)
+    moving = moving || (wall.active && wall.velocity.squaredNorm() > 0.0);
   if (walls_changed_ || moving) {
     active_wall_positions_.clear();
     active_wall_index_.clear();
@@ -160,8 +162,9 @@ void Simulation<Dim>::extrapolate_wall_state(bool velocity_only) {
     const bool no_slip = wall.friction == WallFriction::no_slip;
     // Free slip mirrors the normal velocity relative to the wall and keeps the tangential one;
     // no slip reverses both.
-    w.velocity[k] = no_slip ? Vec<Dim>(2.0 * wall.velocity - v)
-                            : Vec<Dim>(v - 2.0 * (v - wall.velocity).dot(wall.normal) * wall.normal);
+    w.velocity[k] = no_slip
+                        ? Vec<Dim>(2.0 * wall.velocity - v)
+                        : Vec<Dim>(v - 2.0 * (v - wall.velocity).dot(wall.normal) * wall.normal);
     if (velocity_only) continue;
     const double correction = sum_hydrostatic / sum_w;
     const Mat3 extrapolated = sum_stress / sum_w - correction * Mat3::Identity();
@@ -207,15 +210,15 @@ void Simulation<Dim>::compute_accelerations() {
       const Vec<Dim> x_ij = xi - xj;
       const double r2 = x_ij.squaredNorm();
       const Vec<Dim> grad = x_ij * kernel_.derivative_over_r(std::sqrt(r2));
-      const double pi_ij = artificial_viscosity(sph, h, (vi - vj).dot(x_ij), r2,
-                                                0.5 * (c_i + c_j), 0.5 * (rho_i + rho_j));
+      const double pi_ij = artificial_viscosity(sph, h, (vi - vj).dot(x_ij), r2, 0.5 * (c_i + c_j),
+                                                0.5 * (rho_i + rho_j));
       return m_j * (((sigma_i + sigma_j) / (rho_i * rho_j)) * grad - pi_ij * grad);
     };
 
     material_cells_.for_each_within(xi, radius, [&](std::uint32_t j, const Vec<Dim>& xj) {
       if (j == static_cast<std::uint32_t>(i)) return;
-      acceleration += pair(xj, p.velocity[j], p.mass[j], p.density[j], stress_block_[j],
-                           sound_speed_[j]);
+      acceleration +=
+          pair(xj, p.velocity[j], p.mass[j], p.density[j], stress_block_[j], sound_speed_[j]);
     });
     double coulomb_push = 0.0;
     wall_cells_.for_each_within(xi, radius, [&](std::uint32_t a, const Vec<Dim>& xj) {
@@ -362,14 +365,14 @@ void Simulation<Dim>::update_stress(double dt) {
   for (std::ptrdiff_t c = 0; c < chunks; ++c) {
     const std::size_t begin = static_cast<std::size_t>(c * chunk);
     const std::size_t count = static_cast<std::size_t>(std::min(chunk, n - c * chunk));
-    material::StressUpdateInput in{
-        std::span<const Mat3>(strain_increment_).subspan(begin, count),
-        std::span<const double>(p.density).subspan(begin, count)};
+    material::StressUpdateInput in{std::span<const Mat3>(strain_increment_).subspan(begin, count),
+                                   std::span<const double>(p.density).subspan(begin, count)};
     material.update_stress(in, std::span<Mat3>(material_frame_stress_).subspan(begin, count));
   }
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    p.stress[i] = rotation_scratch_[i] * material_frame_stress_[i] * rotation_scratch_[i].transpose();
+    p.stress[i] =
+        rotation_scratch_[i] * material_frame_stress_[i] * rotation_scratch_[i].transpose();
   }
 }
 
@@ -389,11 +392,16 @@ void Simulation<Dim>::check_stability() {
   if (bad < n) {
     const std::size_t i = static_cast<std::size_t>(bad);
     std::string quantity;
-    if (!p.position[i].allFinite()) quantity = "position is not finite";
-    else if (!p.velocity[i].allFinite()) quantity = "velocity is not finite";
-    else if (!p.stress[i].allFinite()) quantity = "stress is not finite";
-    else if (!std::isfinite(p.density[i])) quantity = "density is not finite";
-    else quantity = "position left the domain";
+    if (!p.position[i].allFinite())
+      quantity = "position is not finite";
+    else if (!p.velocity[i].allFinite())
+      quantity = "velocity is not finite";
+    else if (!p.stress[i].allFinite())
+      quantity = "stress is not finite";
+    else if (!std::isfinite(p.density[i]))
+      quantity = "density is not finite";
+    else
+      quantity = "position left the domain";
     std::string where = "at (";
     for (int d = 0; d < Dim; ++d) where += (d ? ", " : "") + std::to_string(p.position[i][d]);
     where += ") m";

@@ -6,9 +6,9 @@ namespace mesosph::sph {
 enum class StressRate { green_naghdi, jaumann };
 
 struct SphParameters {
-  double spacing = 0.002;          // initial particle spacing dx, m
-  double h_over_spacing = 1.3;     // smoothing length h / dx (support 2h)
-  double cfl = 0.2;                // dt = cfl * h / max(c + |v|)
+  double spacing = 0.002;       // initial particle spacing dx, m
+  double h_over_spacing = 1.3;  // smoothing length h / dx (support 2h)
+  double cfl = 0.2;             // dt = cfl * h / max(c + |v|)
   // Monaghan artificial viscosity (Eq. 6): Pi = (-alpha c phi + beta phi^2) / rho_ij,
   // phi = h v.x / (|x|^2 + (epsilon h)^2).
   double viscosity_alpha = 0.1;

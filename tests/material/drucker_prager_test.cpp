@@ -1,10 +1,10 @@
 // Drucker-Prager (Bui et al. 2008): plane-strain constants, return to the cone, tension cut-off.
+#include "solver/material/drucker_prager.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
-
-#include "solver/material/drucker_prager.hpp"
 
 namespace mesosph::material {
 namespace {
@@ -75,8 +75,8 @@ TEST(LinearElastic, UniaxialStrainGivesTheConstrainedModulus) {
   std::vector<Mat3> stress(1, Mat3::Zero());
   std::vector<double> rho(1, 2000.0);
   e.update_stress({std::span<const Mat3>(&eps, 1), rho}, stress);
-  const double m = p.young_modulus * (1 - p.poisson_ratio) /
-                   ((1 + p.poisson_ratio) * (1 - 2 * p.poisson_ratio));
+  const double m =
+      p.young_modulus * (1 - p.poisson_ratio) / ((1 + p.poisson_ratio) * (1 - 2 * p.poisson_ratio));
   EXPECT_NEAR(stress[0](1, 1), -1e-4 * m, 1e-6);
   EXPECT_NEAR(stress[0](0, 0) / stress[0](1, 1), p.poisson_ratio / (1 - p.poisson_ratio), 1e-12);
   EXPECT_NEAR(e.wave_speed(2000.0), std::sqrt(m / 2000.0), 1e-9);

@@ -1,13 +1,14 @@
 // Objective stress rates on the classic test: hypoelastic simple shear (Dienes 1979).
 // Jaumann: sigma_xy = G sin(gamma) (spurious oscillation); Green-Naghdi: monotonic growth.
 // Rigid rotation: both rotate the stress rigidly.
+#include "solver/sph/objective_rate.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
 #include "solver/material/linear_elastic.hpp"
-#include "solver/sph/objective_rate.hpp"
 
 namespace mesosph::sph {
 namespace {
@@ -18,8 +19,10 @@ Mat3 integrate(const Mat<2>& velocity_gradient, double duration, int steps, bool
   Mat<2> f = Mat<2>::Identity();
   const double dt = duration / steps;
   for (int s = 0; s < steps; ++s) {
-    const ObjectiveStep step = begin_objective_step<2>(stress, f, velocity_gradient, dt, green_naghdi);
-    const Mat3 frame = step.frame_stress + material::hooke_increment(elastic, step.strain_increment);
+    const ObjectiveStep step =
+        begin_objective_step<2>(stress, f, velocity_gradient, dt, green_naghdi);
+    const Mat3 frame =
+        step.frame_stress + material::hooke_increment(elastic, step.strain_increment);
     stress = step.rotate_back * frame * step.rotate_back.transpose();
   }
   return stress;
@@ -52,8 +55,8 @@ TEST(ObjectiveRate, GreenNaghdiSimpleShearStaysMonotonic) {
   //   sigma_xy = 2G cos 2b (2b - 2 tan 2b ln cos b - tan b)
   for (double gamma : {1.0, 4.0}) {
     const double b = std::atan(gamma / 2.0);
-    const double closed = 2.0 * std::cos(2 * b) *
-                          (2 * b - 2 * std::tan(2 * b) * std::log(std::cos(b)) - std::tan(b));
+    const double closed =
+        2.0 * std::cos(2 * b) * (2 * b - 2 * std::tan(2 * b) * std::log(std::cos(b)) - std::tan(b));
     const Mat3 s = integrate(l, gamma, 40000, true, Mat3::Zero(), e);
     EXPECT_NEAR(s(0, 1) / g, closed, 2e-3 * std::abs(closed)) << "gamma = " << gamma;
   }

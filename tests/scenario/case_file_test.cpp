@@ -40,7 +40,8 @@ TEST(CaseFile, ReadsAValidCase) {
 }
 
 TEST(CaseFile, OverridesApplyBeforeValidation) {
-  const CaseConfig c = parse_case(kValid, "valid.toml", {"sph.cfl=0.3", "material.cohesion=150", "case.name=renamed"});
+  const CaseConfig c = parse_case(kValid, "valid.toml",
+                                  {"sph.cfl=0.3", "material.cohesion=150", "case.name=renamed"});
   EXPECT_DOUBLE_EQ(c.sph.cfl, 0.3);
   EXPECT_DOUBLE_EQ(c.material.solid.cohesion, 150.0);
   EXPECT_EQ(c.name, "renamed");
@@ -82,16 +83,22 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"unknown key", "", "[floor]\nfricton = 0.2\n", "floor.fricton", "unknown key"},
         BadCase{"unknown section", "", "[sphh]\ncfl = 0.2\n", "sphh", "unknown section"},
         BadCase{"missing key", "spacing = 0.002", "", "sph.spacing", "missing"},
-        BadCase{"wrong type", "spacing = 0.002", "spacing = \"fine\"", "sph.spacing", "must be a number"},
+        BadCase{"wrong type", "spacing = 0.002", "spacing = \"fine\"", "sph.spacing",
+                "must be a number"},
         BadCase{"negative", "spacing = 0.002", "spacing = -0.002", "sph.spacing", "out of range"},
         BadCase{"zero", "end_time = 0.5", "end_time = 0", "case.end_time", "out of range"},
         BadCase{"nan", "end_time = 0.5", "end_time = nan", "case.end_time", "finite"},
-        BadCase{"infinite", "young_modulus = 5.84e6", "young_modulus = inf", "material.young_modulus", "finite"},
-        BadCase{"bad choice", "model = \"drucker_prager\"", "model = \"mohr\"", "material.model", "not allowed"},
-        BadCase{"poisson", "poisson_ratio = 0.3", "poisson_ratio = 0.5", "material.poisson_ratio", "out of range"},
-        BadCase{"does not fit", "tank_length = 0.5", "tank_length = 0.1", "geometry.tank_length", "does not fit"},
+        BadCase{"infinite", "young_modulus = 5.84e6", "young_modulus = inf",
+                "material.young_modulus", "finite"},
+        BadCase{"bad choice", "model = \"drucker_prager\"", "model = \"mohr\"", "material.model",
+                "not allowed"},
+        BadCase{"poisson", "poisson_ratio = 0.3", "poisson_ratio = 0.5", "material.poisson_ratio",
+                "out of range"},
+        BadCase{"does not fit", "tank_length = 0.5", "tank_length = 0.1", "geometry.tank_length",
+                "does not fit"},
         BadCase{"too coarse", "spacing = 0.002", "spacing = 0.08", "sph.spacing", "fewer than 2"},
-        BadCase{"bad dimension", "end_time = 0.5", "end_time = 0.5\ndimension = 4", "case.dimension", "out of range"},
+        BadCase{"bad dimension", "end_time = 0.5", "end_time = 0.5\ndimension = 4",
+                "case.dimension", "out of range"},
         BadCase{"not toml", "", "[[[", "", "not valid TOML"}));
 
 TEST(CaseFile, FileErrorsNameTheFile) {

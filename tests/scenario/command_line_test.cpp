@@ -46,11 +46,11 @@ TEST(CommandLine, ParticleLeavingTheDomainExitsThreeAndSaysWhere) {
   // A frictionless block slides off the end of a short floor and falls out of the domain.
   const auto out = scratch("unstable");
   const auto log = std::filesystem::temp_directory_path() / "mesosph_cli_unstable.log";
-  const int code = run("run " MESOSPH_CASES_DIR "/validation/incline_block.toml --out " +
-                           out.string() +
-                           " --set floor.friction=0 --set geometry.tank_length=0.08"
-                           " --set case.end_time=0.6 --set output.interval=0.02",
-                       log);
+  const int code =
+      run("run " MESOSPH_CASES_DIR "/validation/incline_block.toml --out " + out.string() +
+              " --set floor.friction=0 --set geometry.tank_length=0.08"
+              " --set case.end_time=0.6 --set output.interval=0.02",
+          log);
   EXPECT_EQ(code, 3) << read(log);
   const std::string text = read(log);
   EXPECT_NE(text.find("left the domain"), std::string::npos) << text;

@@ -1,11 +1,11 @@
 // Neighbour search against brute force on random point sets, 2D and 3D.
+#include "solver/sph/cell_list.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 #include <vector>
-
-#include "solver/sph/cell_list.hpp"
 
 namespace mesosph::sph {
 namespace {
@@ -43,9 +43,15 @@ void check_against_brute_force(std::size_t n, double box, double radius, unsigne
   EXPECT_EQ(near, brute);
 }
 
-TEST(CellList, EqualsBruteForce2D) { check_against_brute_force<2>(2000, 1.0, 0.07, 1); }
-TEST(CellList, EqualsBruteForce3D) { check_against_brute_force<3>(3000, 1.0, 0.15, 2); }
-TEST(CellList, EqualsBruteForceClustered) { check_against_brute_force<2>(500, 0.01, 0.004, 3); }
+TEST(CellList, EqualsBruteForce2D) {
+  check_against_brute_force<2>(2000, 1.0, 0.07, 1);
+}
+TEST(CellList, EqualsBruteForce3D) {
+  check_against_brute_force<3>(3000, 1.0, 0.15, 2);
+}
+TEST(CellList, EqualsBruteForceClustered) {
+  check_against_brute_force<2>(500, 0.01, 0.004, 3);
+}
 
 }  // namespace
 }  // namespace mesosph::sph

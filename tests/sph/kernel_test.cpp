@@ -1,19 +1,19 @@
 // Cubic-spline kernel: normalisation, partition of unity on a lattice, gradient consistency and
 // antisymmetry, in 2D and 3D.
+#include "solver/sph/kernel.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
-
-#include "solver/sph/kernel.hpp"
 
 namespace mesosph::sph {
 namespace {
 
 template <int Dim>
 struct LatticeSums {
-  double sum_w = 0.0;             // sum_j V W(x_i - x_j): 1 (partition of unity)
-  Vec<Dim> sum_grad = Vec<Dim>::Zero();  // sum_j V grad W: 0
+  double sum_w = 0.0;                      // sum_j V W(x_i - x_j): 1 (partition of unity)
+  Vec<Dim> sum_grad = Vec<Dim>::Zero();    // sum_j V grad W: 0
   Mat<Dim> sum_x_grad = Mat<Dim>::Zero();  // sum_j V (x_j - x_i) (x) grad_i W: -I
 };
 
@@ -93,8 +93,12 @@ void check_lattice_consistency() {
   }
 }
 
-TEST(CubicSplineKernel, PartitionOfUnityAndGradientConsistency2D) { check_lattice_consistency<2>(); }
-TEST(CubicSplineKernel, PartitionOfUnityAndGradientConsistency3D) { check_lattice_consistency<3>(); }
+TEST(CubicSplineKernel, PartitionOfUnityAndGradientConsistency2D) {
+  check_lattice_consistency<2>();
+}
+TEST(CubicSplineKernel, PartitionOfUnityAndGradientConsistency3D) {
+  check_lattice_consistency<3>();
+}
 
 TEST(CubicSplineKernel, GradientIsAntisymmetric) {
   CubicSplineKernel<3> k(0.01);

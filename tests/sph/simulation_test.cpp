@@ -1,11 +1,12 @@
 // Pairwise forces conserve momentum; results do not depend on the thread count.
+#include "solver/sph/simulation.hpp"
+
 #include <gtest/gtest.h>
 #include <omp.h>
 
 #include <random>
 
 #include "solver/material/linear_elastic.hpp"
-#include "solver/sph/simulation.hpp"
 
 namespace mesosph::sph {
 namespace {
@@ -16,7 +17,8 @@ Scene<Dim> free_block(unsigned seed) {
   scene.sph.spacing = 0.01;
   scene.sph.viscosity_alpha = 0.5;
   scene.sph.viscosity_beta = 0.5;
-  scene.material = std::make_shared<material::LinearElastic>(material::ElasticParameters{2000.0, 1e6, 0.3});
+  scene.material =
+      std::make_shared<material::LinearElastic>(material::ElasticParameters{2000.0, 1e6, 0.3});
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> jitter(-0.002, 0.002), speed(-0.5, 0.5), s(-2000, 2000);
   const int n = 12, nz = Dim == 3 ? 6 : 1;
@@ -62,13 +64,18 @@ void check_momentum_conservation() {
   const Vec<Dim> after = momentum(sim.scene().particles);
   // Velocities changed a lot (the stresses are random), the total momentum did not.
   double change = 0.0;
-  for (std::size_t i = 0; i < sim.scene().particles.size(); ++i) change += sim.scene().particles.acceleration[i].norm();
+  for (std::size_t i = 0; i < sim.scene().particles.size(); ++i)
+    change += sim.scene().particles.acceleration[i].norm();
   EXPECT_GT(change, 1.0);
   EXPECT_LT((after - before).norm(), 1e-12 * scale);
 }
 
-TEST(Simulation, PairwiseForcesConserveMomentum2D) { check_momentum_conservation<2>(); }
-TEST(Simulation, PairwiseForcesConserveMomentum3D) { check_momentum_conservation<3>(); }
+TEST(Simulation, PairwiseForcesConserveMomentum2D) {
+  check_momentum_conservation<2>();
+}
+TEST(Simulation, PairwiseForcesConserveMomentum3D) {
+  check_momentum_conservation<3>();
+}
 
 TEST(Simulation, ResultsDoNotDependOnTheThreadCount) {
   const int max_threads = omp_get_max_threads();

@@ -37,7 +37,8 @@ TEST(DamBreak, FrontFollowsMartinAndMoyce1952) {
     t_ref.push_back(row[0]);
     z_ref.push_back(row[1]);
   }
-  const double speed = (interpolate(t_series, z_series, 3.0) - interpolate(t_series, z_series, 1.5)) / 1.5;
+  const double speed =
+      (interpolate(t_series, z_series, 3.0) - interpolate(t_series, z_series, 1.5)) / 1.5;
   const double speed_ref = (interpolate(t_ref, z_ref, 3.0) - interpolate(t_ref, z_ref, 1.5)) / 1.5;
   std::printf("front speed dZ/dT over 1.5..3: %.3f, Martin & Moyce %.3f\n", speed, speed_ref);
   EXPECT_NEAR(speed, speed_ref, 0.05 * speed_ref);

@@ -28,14 +28,18 @@ void check_geostatic(const std::string& file) {
     const double expected = -rho * g * (height - initial.position[i][1]);
     worst = std::max(worst, std::abs(p.stress[i](1, 1) - expected) / std::abs(expected));
   }
-  std::printf("%s: worst |sigma_yy - rho g depth| / rho g depth = %.4f, drift %.2e m, residual "
-              "kinetic energy %.2e M g H\n", file.c_str(), worst, drift, result.settling_residual);
+  std::printf(
+      "%s: worst |sigma_yy - rho g depth| / rho g depth = %.4f, drift %.2e m, residual "
+      "kinetic energy %.2e M g H\n",
+      file.c_str(), worst, drift, result.settling_residual);
   EXPECT_LT(worst, 0.02);
-  EXPECT_LT(drift, 0.05 * dx);  // no creep: particles stay on their lattice sites
+  EXPECT_LT(drift, 0.05 * dx);                // no creep: particles stay on their lattice sites
   EXPECT_LT(result.settling_residual, 1e-9);  // the damped settling leaves the column at rest
 }
 
-TEST(Geostatic, ElasticColumnCarriesItsWeight) { check_geostatic("validation/geostatic_elastic.toml"); }
+TEST(Geostatic, ElasticColumnCarriesItsWeight) {
+  check_geostatic("validation/geostatic_elastic.toml");
+}
 TEST(Geostatic, DruckerPragerColumnCarriesItsWeight) {
   check_geostatic("validation/geostatic_drucker_prager.toml");
 }

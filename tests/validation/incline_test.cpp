@@ -16,7 +16,11 @@ double measured_acceleration(const std::vector<scenario::ColumnMetrics>& rows) {
   double n = 0, st = 0, sv = 0, stt = 0, stv = 0;
   for (const auto& m : rows) {
     if (m.t < t0) continue;
-    n += 1; st += m.t; sv += m.block_velocity; stt += m.t * m.t; stv += m.t * m.block_velocity;
+    n += 1;
+    st += m.t;
+    sv += m.block_velocity;
+    stt += m.t * m.t;
+    stv += m.t * m.block_velocity;
   }
   return (n * stv - st * sv) / (n * stt - st * st);
 }

@@ -26,8 +26,10 @@ struct Outcome {
 };
 
 template <int Dim>
-Outcome<Dim> run_case_file(const std::string& name, const std::vector<std::string>& overrides = {}) {
-  const auto config = scenario::read_case_file(std::filesystem::path(MESOSPH_CASES_DIR) / name, overrides);
+Outcome<Dim> run_case_file(const std::string& name,
+                           const std::vector<std::string>& overrides = {}) {
+  const auto config =
+      scenario::read_case_file(std::filesystem::path(MESOSPH_CASES_DIR) / name, overrides);
   auto built = scenario::build_scene<Dim>(config);
   sph::Simulation<Dim> sim(built.scene);
   Recorder<Dim> recorder;
