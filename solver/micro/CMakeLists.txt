@@ -9,9 +9,14 @@ target_link_libraries(mesosph_micro PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIV
 # -fschedule-insns -fsched-pressure: the scheduler before register allocation (off by default on
 # x86) interleaves the independent chains of hexagons A and B in the long loop body, which runs
 # latency-bound otherwise; 15-20 % faster on Zen 5, same results bit for bit.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/mesostructure_kernel.cpp PROPERTIES
-                            COMPILE_OPTIONS
-                            "-fno-trapping-math;-funroll-loops;-fschedule-insns;-fsched-pressure")
+# -fira-region=one: registers are allocated over the whole function as one region rather than
+# per loop. The loop body needs more than the 32 zmm registers, and its spill code comes out
+# slightly different: about 2 % faster out of cache on Zen 5 (median of 38 interleaved pairs in
+# both orders, 33 of them faster), no measurable change in cache. Register allocation only: same
+# results bit for bit.
+set_source_files_properties(
+  ${CMAKE_CURRENT_SOURCE_DIR}/mesostructure_kernel.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-trapping-math;-funroll-loops;-fschedule-insns;-fsched-pressure;-fira-region=one")
 if(MESOSPH_VEC_REPORT)
   set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/mesostructure_kernel.cpp APPEND PROPERTY
                COMPILE_OPTIONS "-fopt-info-vec-optimized")
