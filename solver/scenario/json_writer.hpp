@@ -2,6 +2,7 @@
 // A small ordered JSON object writer for summary files (flat keys, numbers, strings, booleans).
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <iomanip>
 #include <sstream>
 #include <string>
