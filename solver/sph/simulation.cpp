@@ -95,8 +95,7 @@ double Simulation<Dim>::stable_time_step() const {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
 #pragma omp parallel for reduction(max : max_signal, max_acceleration) schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const double c = scene_.material->wave_speed(p.density[i]);
-    max_signal = std::max(max_signal, c + p.velocity[i].norm());
+    max_signal = std::max(max_signal, sound_speed_[i] + p.velocity[i].norm());
     max_acceleration = std::max(max_acceleration, p.acceleration[i].norm());
   }
   double dt = std::numeric_limits<double>::max();

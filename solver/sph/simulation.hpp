@@ -47,14 +47,14 @@ class Simulation {
   EnergyState energy() const;
   // Energy at the end of the last step (computed by its stability check).
   const EnergyState& last_energy() const { return last_energy_; }
-  // Largest stable time step for the current state.
-  double stable_time_step() const;
 
  private:
   void build_neighbour_lists();
   void extrapolate_wall_state(bool velocity_only);
   void compute_accelerations();
   void compute_deformation_rates();
+  // Largest stable time step, from the wave speeds and accelerations compute_accelerations left.
+  double stable_time_step() const;
   void apply_floor_friction(double dt);
   void kick(double dt);
   void drift(double dt);
