@@ -385,6 +385,9 @@ CaseConfig read(const toml::table& root, const std::string& file) {
     s.stop_on_clumping = t.choice("on_clumping", "warn", {"warn", "stop"}) == "stop";
     const auto rate = t.choice("stress_rate", "green_naghdi", {"green_naghdi", "jaumann"});
     s.stress_rate = rate == "jaumann" ? sph::StressRate::jaumann : sph::StressRate::green_naghdi;
+    s.continuity = t.choice("continuity", "mass", {"mass", "volume"}) == "volume"
+                       ? sph::ContinuityForm::volume
+                       : sph::ContinuityForm::mass;
     t.reject_unknown_keys();
     const auto& g = c.geometry;
     // The column's smallest side; in 3D the slab's thickness counts too.

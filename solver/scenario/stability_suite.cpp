@@ -91,11 +91,17 @@ std::vector<StabilityScene> stability_scenes(bool quick, int orientations) {
   if (!quick) {
     s.push_back({"wet-tension", "capillary cohesion (w_c = 0.1): tension at the free surface",
                  column, with({"micro.water_content=0.1", end_at(run, hi)})});
-    // a = 9 on a 5 mm lattice: 5 x 45 particles.
-    s.push_back({"aspect-9", "a tall column: a = 9 (Li 25 mm, Hi 225 mm, 5 mm lattice)", column,
-                 with({"geometry.column_length=0.025", "geometry.column_height=0.225",
-                       "geometry.tank_length=0.9", "geometry.tank_height=0.25", "sph.spacing=0.005",
-                       end_at(6.2, 0.225)})});
+    // a = 9 on a 5 mm lattice: 5 x 45 particles, with each form of the continuity equation (the
+    // paper's mass form lets a dilating particle's density run away; sph_parameters.hpp).
+    for (const char* form : {"mass", "volume"})
+      s.push_back(
+          {std::string("aspect-9-") + form,
+           std::string("a tall column: a = 9 (Li 25 mm, Hi 225 mm, 5 mm lattice), ") + form +
+               "-form continuity",
+           column,
+           with({"geometry.column_length=0.025", "geometry.column_height=0.225",
+                 "geometry.tank_length=0.9", "geometry.tank_height=0.25", "sph.spacing=0.005",
+                 std::string("sph.continuity=\"") + form + "\"", end_at(6.2, 0.225)})});
     s.push_back({"long-rest", "a long rest: to [t] = 30", column,
                  with({end_at(30.0, hi), "output.interval=0.02"}), 0.0, true});
     s.push_back({"water-no-slip",

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "solver/sph/instability.hpp"
@@ -400,7 +401,9 @@ void Simulation<Dim>::compute_deformation_rates() {
         pair(wall_positions[s], dw, sw.velocity[s], sw.mass[s], sw.volume[s]);
       });
       const std::uint32_t i = order[k];
-      p.density_rate[i] = density_rate;
+      p.density_rate[i] = scene_.sph.continuity == ContinuityForm::mass
+                              ? density_rate
+                              : -sorted_.density[k] * velocity_gradient.trace();
       p.velocity_gradient[i] = velocity_gradient;
     }
   }
@@ -548,17 +551,22 @@ void Simulation<Dim>::check_stability() {
   last_energy_ = e;
   const double released = std::max(initial_potential_ - e.potential, 0.0);
   if (!(e.kinetic <= 2.0 * released + energy_budget_)) {
-    // Name the fastest particle: where the runaway is.
+    // Name the fastest particle, where the runaway is, and its density: a particle thrown out
+    // by the 1 / rho of the momentum sum has lost most of it.
     std::size_t fastest = 0;
     for (std::size_t i = 1; i < p.size(); ++i)
       if (p.velocity[i].squaredNorm() > p.velocity[fastest].squaredNorm()) fastest = i;
+    char detail[160] = "";
+    if (p.size())
+      std::snprintf(detail, sizeof detail,
+                    "; the fastest particle moves at %.3g m/s, its density %.3g kg/m^3 (%.2g of "
+                    "the reference)",
+                    p.velocity[fastest].norm(), p.density[fastest],
+                    p.density[fastest] / scene_.material->reference_density());
     throw InstabilityError(time_, steps_, p.size() ? p.id[fastest] : -1, "runaway kinetic energy",
                            std::to_string(e.kinetic) + " J against at most " +
                                std::to_string(2.0 * released + energy_budget_) +
-                               " J the released potential energy allows; the fastest particle "
-                               "moves at " +
-                               std::to_string(p.size() ? p.velocity[fastest].norm() : 0.0) +
-                               " m/s");
+                               " J the released potential energy allows" + detail);
   }
 }
 

@@ -5,6 +5,16 @@ namespace mesosph::sph {
 
 enum class StressRate { green_naghdi, jaumann };
 
+// The continuity equation's SPH form.
+//   mass:   d rho_i / dt = sum_j m_j v_ij . grad_i W_ij            (Eq. 5 as printed)
+//   volume: d rho_i / dt = rho_i sum_j (m_j / rho_j) v_ij . grad_i W_ij = -rho_i tr(L_i)
+// They agree while neighbouring densities are equal. Where a particle is less dense than its
+// neighbours, the mass form makes d ln rho_i / dt larger than the divergence by rho_j / rho_i: a
+// dilating particle at a flow's edge then loses density faster the less it has, down to a tiny
+// fraction of rho_0 (measured: 0.5 kg/m^3 in a tall granular column), where the 1 / rho_i of the
+// momentum sum throws it out. The volume form takes the divergence the stress update sees.
+enum class ContinuityForm { mass, volume };
+
 struct SphParameters {
   double spacing = 0.002;       // initial particle spacing dx, m
   double h_over_spacing = 1.3;  // smoothing length h / dx (support 2h)
@@ -15,6 +25,7 @@ struct SphParameters {
   double viscosity_beta = 0.0;
   double viscosity_epsilon = 0.1;  // the paper's 0.1 h singularity guard
   StressRate stress_rate = StressRate::green_naghdi;
+  ContinuityForm continuity = ContinuityForm::mass;
   // Two material particles closer than this fraction of dx have clumped (the tensile or the
   // pairing instability): checked at every output, reported once, and the run stops there when
   // stop_on_clumping is set. 0 disables the check.

@@ -1,0 +1,82 @@
+// The two SPH forms of the continuity equation on a uniform expansion v = eps x, where
+// d rho / dt = -rho div v = -Dim eps rho is known: both agree with it where the density is
+// uniform; at a particle with half its neighbours' density the mass form (Eq. 5 as printed) runs
+// twice as fast, the volume form does not.
+#include <gtest/gtest.h>
+
+#include "solver/material/linear_elastic.hpp"
+#include "solver/sph/kernel.hpp"
+#include "solver/sph/simulation.hpp"
+
+namespace mesosph::sph {
+namespace {
+
+constexpr double dx = 0.01, rho0 = 2000.0, eps = 0.5;  // 1/s
+constexpr int n = 15;                                  // particles per side
+constexpr std::size_t centre = (n / 2) * n + n / 2;
+
+Scene<2> expanding_block(ContinuityForm form, double centre_density) {
+  Scene<2> scene;
+  scene.sph.spacing = dx;
+  scene.sph.continuity = form;
+  scene.material =
+      std::make_shared<material::LinearElastic>(material::ElasticParameters{rho0, 1e6, 0.3});
+  auto& p = scene.particles;
+  p.resize(static_cast<std::size_t>(n * n));
+  for (int b = 0; b < n; ++b)
+    for (int a = 0; a < n; ++a) {
+      const auto k = static_cast<std::size_t>(b * n + a);
+      const Vec<2> x((a - n / 2) * dx, (b - n / 2) * dx);
+      p.position[k] = p.initial_position[k] = x;
+      p.velocity[k] = eps * x;  // separating pairs: no artificial viscosity, no stress yet
+      p.stress[k].setZero();
+      p.density[k] = rho0;
+      p.mass[k] = rho0 * dx * dx;
+      p.id[k] = static_cast<std::int64_t>(k);
+    }
+  p.density[centre] = centre_density;
+  scene.domain_min = Vec<2>::Constant(-10.0);
+  scene.domain_max = Vec<2>::Constant(10.0);
+  return scene;
+}
+
+// The divergence of v = eps x as the lattice's kernel sums give it at the centre:
+// -sum_j V_j (v_i - v_j) . grad_i W_ij with V_j = dx^2 (the continuum's 2 eps within about 1 %,
+// the moment error of the cubic spline at h = 1.3 dx).
+double lattice_divergence() {
+  const CubicSplineKernel<2> kernel(1.3 * dx);
+  double div = 0.0;
+  for (int b = -3; b <= 3; ++b)
+    for (int a = -3; a <= 3; ++a) {
+      const Vec<2> x_ij = -Vec<2>(a * dx, b * dx);  // x_i - x_j with x_i = 0
+      const double r = x_ij.norm();
+      if (r == 0.0 || r >= kernel.support_radius()) continue;
+      const Vec<2> grad = x_ij * kernel.derivative_over_r(r);
+      div -= dx * dx * (eps * x_ij).dot(grad);  // v_i - v_j = eps x_ij
+    }
+  return div;
+}
+
+// d ln rho / dt of the centre particle after one step, in units of the lattice's -div v.
+double rate_over_exact(ContinuityForm form, double centre_density) {
+  Simulation<2> sim(expanding_block(form, centre_density));
+  sim.step();
+  return sim.scene().particles.density_rate[centre] / centre_density / -lattice_divergence();
+}
+
+TEST(Continuity, TheLatticeDivergenceIsTheContinuumOne) {
+  EXPECT_NEAR(lattice_divergence() / (2.0 * eps), 1.0, 0.02);
+}
+
+TEST(Continuity, BothFormsGiveTheDivergenceWhereTheDensityIsUniform) {
+  for (auto form : {ContinuityForm::mass, ContinuityForm::volume})
+    EXPECT_NEAR(rate_over_exact(form, rho0), 1.0, 1e-9);
+}
+
+TEST(Continuity, OnlyTheMassFormOverrunsTheDivergenceOfALessDenseParticle) {
+  EXPECT_NEAR(rate_over_exact(ContinuityForm::mass, 0.5 * rho0), 2.0, 1e-9);  // rho_j / rho_i
+  EXPECT_NEAR(rate_over_exact(ContinuityForm::volume, 0.5 * rho0), 1.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace mesosph::sph
