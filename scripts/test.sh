@@ -12,3 +12,5 @@ ctest --preset ci -j 2 --timeout 1200
 # A minute of libFuzzer on the case-file reader: a crash, a sanitizer report or an exception
 # other than CaseError fails the run (the input is kept in build/fuzz/findings/).
 bash scripts/fuzz.sh 60
+# The whole suite again under AddressSanitizer and UndefinedBehaviorSanitizer (the asan preset).
+bash scripts/asan.sh

@@ -175,7 +175,11 @@ TEST(BenchAccuracy, UnstableRunIsARowWithItsStatusAndNoNumbers) {
   ASSERT_EQ(rows.size(), 1u);
   const Row& row = rows[0];
   EXPECT_EQ(row.at("status").rfind("unstable: ", 0), 0u) << row.at("status");
-  EXPECT_NE(row.at("status").find("left the domain"), std::string::npos) << row.at("status");
+  // The stop's own message, whichever check caught the run first (a particle leaving the domain
+  // or a stress that is no longer finite: the builds' rounding decides).
+  EXPECT_NE(row.at("status").find("run went unstable at t = "), std::string::npos)
+      << row.at("status");
+  EXPECT_NE(row.at("status").find("particle "), std::string::npos) << row.at("status");
   for (const char* column : {"L_norm", "H_norm", "err_L_norm", "err_H_norm", "err_curve"})
     EXPECT_EQ(row.at(column), "") << column;
   EXPECT_EQ(row.at("pareto"), "0");
