@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -110,6 +111,18 @@ void run(const BenchStabilityOptions& o) {
                 "\nLargest stable CFL number of the sweep: %.3g; the first unstable one: %.3g.\n",
                 largest_stable_cfl, first_unstable_cfl);
   md << tail;
+  for (const auto& r : results) {
+    if (!r.scene.long_rest) continue;
+    char rest[320];
+    std::snprintf(rest, sizeof rest,
+                  "Long rest: creep %.3g dx (bound %.3g), final kinetic energy %.2e M g Hi (bound "
+                  "%.0e): %s.\n",
+                  r.creep_dx, scenario::kRestCreepBoundDx, r.final_kinetic,
+                  scenario::kRestKineticBound,
+                  scenario::rest_within_bounds(r) ? "within the bounds" : "BEYOND the bounds");
+    md << rest;
+    console.line(std::string(rest, std::strlen(rest) - 1));
+  }
   const fs::path out(o.out_dir);
   fs::create_directories(out);
   scenario::write_file_atomically(out / "stability.csv", csv.str());

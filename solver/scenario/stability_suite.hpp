@@ -34,6 +34,16 @@ struct StabilityOutcome {
   double wall_time_s = 0.0;
 };
 
+// The stated bounds of the long rest (to [t] = 30): a deposit at rest must not creep by more than
+// half a particle spacing over the run's last two thirds, and must end with less than 1e-3 of
+// M g Hi of kinetic energy (measured: 0.089 dx and 1.4e-4, README "Stability stress tests").
+inline constexpr double kRestCreepBoundDx = 0.5;
+inline constexpr double kRestKineticBound = 1e-3;
+// Whether a long-rest outcome keeps both bounds (and completed).
+inline bool rest_within_bounds(const StabilityOutcome& r) {
+  return r.completed && r.creep_dx <= kRestCreepBoundDx && r.final_kinetic <= kRestKineticBound;
+}
+
 // The water content at which the capillary water of a virgin meso-structure first overflows both
 // bridge limits (Eq. 33): the coalescence limit the suite's wet scene runs at.
 double coalescence_water_content(double e0);

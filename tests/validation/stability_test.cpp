@@ -93,5 +93,21 @@ TEST(Stability, ClumpedParticlesStopTheRunWhenAskedAndAreReportedOtherwise) {
   EXPECT_LT(warn.closest_pair, 0.35);
 }
 
+TEST(Stability, TheLongRestIsJudgedByItsStatedBounds) {
+  StabilityOutcome r;
+  r.completed = true;
+  r.creep_dx = 0.089;  // the measured rest (README)
+  r.final_kinetic = 1.4e-4;
+  EXPECT_TRUE(rest_within_bounds(r));
+  r.creep_dx = 0.6;  // creeps beyond half a spacing
+  EXPECT_FALSE(rest_within_bounds(r));
+  r.creep_dx = 0.089;
+  r.final_kinetic = 2e-3;  // still moving
+  EXPECT_FALSE(rest_within_bounds(r));
+  r.final_kinetic = 1.4e-4;
+  r.completed = false;  // stopped: no rest to judge
+  EXPECT_FALSE(rest_within_bounds(r));
+}
+
 }  // namespace
 }  // namespace mesosph::scenario
