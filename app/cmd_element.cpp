@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -87,6 +88,7 @@ std::string summary_json(const ElementCommand& c, const micro::ElementResult& r)
        << "  \"closure\": \"" << micro::to_string(m.closure) << "\",\n"
        << "  \"failure_label\": \"" << micro::to_string(m.label) << "\",\n"
        << "  \"meso_volume\": \"" << micro::to_string(m.volume) << "\",\n"
+       << "  \"reactivation\": \"" << micro::to_string(m.reactivation) << "\",\n"
        << "  \"final_strain\": " << c.options.final_strain << ",\n"
        << "  \"strain_step\": " << c.options.strain_step << ",\n"
        << "  \"orientations\": " << r.orientations << ",\n"
@@ -189,6 +191,14 @@ void register_element_command(CLI::App& app) {
                   "grain radius for capillary forces (m)")
       ->capture_default_str();
   sub->add_option("--seed", command->options.seed, "seed of the psi jitter")->capture_default_str();
+  const std::map<std::string, micro::Reactivation> reactivations = {
+      {"integrate_open_geometry", micro::Reactivation::integrate_open_geometry},
+      {"recreate_from_lengths", micro::Reactivation::recreate_from_lengths},
+      {"renew_failed", micro::Reactivation::renew_failed}};
+  sub->add_option("--reactivation", command->options.micro.reactivation,
+                  "how a failed meso-structure comes back (as micro.reactivation)")
+      ->transform(CLI::CheckedTransformer(reactivations, CLI::ignore_case))
+      ->default_str("integrate_open_geometry");
   sub->add_option("--out", command->out_dir, "output directory")->capture_default_str();
   sub->add_flag("--plot", command->plot, "also write element.png (q/p and eps_v vs strain)");
   sub->callback([command] { run(*command); });

@@ -10,12 +10,22 @@
 
 namespace mesosph::micro {
 
+// The virgin meso-structure (d = 2r, alpha1 = alpha2 = alpha0, no force): its imposed lengths
+// (Eq. 9) and opening angle, for Reactivation::renew_failed.
+struct VirginMesostructure {
+  double l_axis = 0.0;     // l1 = 2 (1 + 2 cos(alpha0))
+  double l_lateral = 0.0;  // l2 = l3 = 4 sin(alpha0)
+  double sin_alpha = 0.0, cos_alpha = 1.0;
+};
+
 struct MesoConstants {
   HexagonConstants hexagon;
   double label_per_mesostructure = 1.0;  // 1: per meso-structure, 0: per hexagon (FailureLabel)
   double volume_polyhedron = 1.0;        // 1: polyhedron, 0: box (MesoVolume); exactly 0 or 1
   bool recreate_open_hexagons = false;   // Reactivation::recreate_from_lengths
-  double volume_scale = 1.0;             // multiplies V~ (a check: 2 V~ must halve the stress)
+  bool renew_failed = false;             // Reactivation::renew_failed
+  VirginMesostructure virgin;
+  double volume_scale = 1.0;  // multiplies V~ (a check: 2 V~ must halve the stress)
 };
 
 // Weighted sums over the orientations (Eqs. 17-18 numerator and denominator), compression-positive:

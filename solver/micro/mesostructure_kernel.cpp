@@ -26,9 +26,28 @@ inline __attribute__((always_inline)) double lateral_pair_virial(double l_latera
   return gap > 0.0 ? 2.0 * kn * gap * l_lateral : 0.0;
 }
 
+// Reactivation::renew_failed: the hexagon of a renewed meso-structure takes the virgin geometry
+// (d = 2r, alpha0, no force): in contact, so counted as contributing, and carrying nothing until
+// compressed. Field by field, so that the selects stay in vector registers.
+inline __attribute__((always_inline)) HexagonUpdate renewed(const HexagonUpdate u, bool renew,
+                                                            const VirginMesostructure v) {
+  HexagonUpdate out = u;
+  out.state.overlap_inclined = renew ? 0.0 : u.state.overlap_inclined;
+  out.state.overlap_vertical = renew ? 0.0 : u.state.overlap_vertical;
+  out.state.sin_alpha = renew ? v.sin_alpha : u.state.sin_alpha;
+  out.state.cos_alpha = renew ? v.cos_alpha : u.state.cos_alpha;
+  out.state.tangential = renew ? 0.0 : u.state.tangential;
+  out.forces.axial_virial = renew ? 0.0 : u.forces.axial_virial;
+  out.forces.lateral_virial = renew ? 0.0 : u.forces.lateral_virial;
+  out.forces.d_inclined = renew ? 2.0 : u.forces.d_inclined;
+  out.forces.d_vertical = renew ? 2.0 : u.forces.d_vertical;
+  out.forces.contributing = renew ? 1.0 : u.forces.contributing;
+  return out;
+}
+
 // The modelling options are template parameters: a run-time blend of both choices would cost
 // arithmetic in every lane.
-template <bool Assemble, bool PerMesoLabel, bool Polyhedron, bool Recreate>
+template <bool Assemble, bool PerMesoLabel, bool Polyhedron, bool Recreate, bool Renew>
 void advance_all(const OrientationSet& orientations, double* __restrict fields, int stride,
                  const std::array<double, 6>& e, const MesoConstants& k, MesoSums* sums) {
   // Offsets of the fields inside one block of the state (see meso_index).
@@ -58,6 +77,7 @@ void advance_all(const OrientationSet& orientations, double* __restrict fields, 
   const HexagonConstants hk = k.hexagon;
   const double volume_scale = k.volume_scale;
   const double kn = hk.kn;
+  const VirginMesostructure virgin = k.virgin;
 
 // The loop body, shared by the two loops below (a macro, not a function: GCC 12 only vectorises
 // the loop when every array access is visible in it as base[m]).
@@ -69,17 +89,26 @@ void advance_all(const OrientationSet& orientations, double* __restrict fields, 
       t0[m] * e0 + t1[m] * e1 + t2[m] * e2 + t3[m] * e3 + t4[m] * e4 + t5[m] * e5;             \
   const double strain_w =                                                                      \
       w0[m] * e0 + w1[m] * e1 + w2[m] * e2 + w3[m] * e3 + w4[m] * e4 + w5[m] * e5;             \
-  const double ln = l_n[m] * (1.0 - strain_n);                                                 \
-  const double lt = l_t[m] * (1.0 - strain_t);                                                 \
-  const double lw = l_w[m] * (1.0 - strain_w);                                                 \
+  const double ln_imposed = l_n[m] * (1.0 - strain_n);                                         \
+  const double lt_imposed = l_t[m] * (1.0 - strain_t);                                         \
+  const double lw_imposed = l_w[m] * (1.0 - strain_w);                                         \
+  /* Both hexagons receive the same l1 and are otherwise independent (hmodel.md section 4). */ \
+  const HexagonUpdate ua_step = advance_hexagon<Recreate>(                                     \
+      ln_imposed, lt_imposed, HexagonState{a_ov1[m], a_ov2[m], a_s[m], a_c[m], a_t[m]}, hk);   \
+  const HexagonUpdate ub_step = advance_hexagon<Recreate>(                                     \
+      ln_imposed, lw_imposed, HexagonState{b_ov1[m], b_ov2[m], b_s[m], b_c[m], b_t[m]}, hk);   \
+  /* Reactivation::renew_failed: a failed meso-structure is replaced by a virgin one. */       \
+  const double failed =                                                                        \
+      ua_step.forces.contributing * ub_step.forces.contributing < 0.5 ? 1.0 : 0.0;             \
+  const bool renew = Renew && failed > 0.5;                                                    \
+  const double ln = renew ? virgin.l_axis : ln_imposed;                                        \
+  const double lt = renew ? virgin.l_lateral : lt_imposed;                                     \
+  const double lw = renew ? virgin.l_lateral : lw_imposed;                                     \
+  const HexagonUpdate ua = renewed(ua_step, renew, virgin);                                    \
+  const HexagonUpdate ub = renewed(ub_step, renew, virgin);                                    \
   l_n[m] = ln;                                                                                 \
   l_t[m] = lt;                                                                                 \
   l_w[m] = lw;                                                                                 \
-  /* Both hexagons receive the same l1 and are otherwise independent (hmodel.md section 4). */ \
-  const HexagonUpdate ua = advance_hexagon<Recreate>(                                          \
-      ln, lt, HexagonState{a_ov1[m], a_ov2[m], a_s[m], a_c[m], a_t[m]}, hk);                   \
-  const HexagonUpdate ub = advance_hexagon<Recreate>(                                          \
-      ln, lw, HexagonState{b_ov1[m], b_ov2[m], b_s[m], b_c[m], b_t[m]}, hk);                   \
   a_ov1[m] = ua.state.overlap_inclined;                                                        \
   a_ov2[m] = ua.state.overlap_vertical;                                                        \
   a_s[m] = ua.state.sin_alpha;                                                                 \
@@ -215,20 +244,21 @@ void advance_mesostructures(const OrientationSet& orientations, double* fields, 
   const bool per_meso = constants.label_per_mesostructure != 0.0;
   const bool polyhedron = constants.volume_polyhedron != 0.0;
   const auto run = [&]<bool PerMeso, bool Poly>() {
-    if (constants.recreate_open_hexagons) {
+    const auto with = [&]<bool Recreate, bool Renew>() {
       if (sums != nullptr) {
-        advance_all<true, PerMeso, Poly, true>(orientations, fields, stride, strain_compression,
-                                               constants, sums);
+        advance_all<true, PerMeso, Poly, Recreate, Renew>(orientations, fields, stride,
+                                                          strain_compression, constants, sums);
       } else {
-        advance_all<false, PerMeso, Poly, true>(orientations, fields, stride, strain_compression,
-                                                constants, nullptr);
+        advance_all<false, PerMeso, Poly, Recreate, Renew>(orientations, fields, stride,
+                                                           strain_compression, constants, nullptr);
       }
-    } else if (sums != nullptr) {
-      advance_all<true, PerMeso, Poly, false>(orientations, fields, stride, strain_compression,
-                                              constants, sums);
+    };
+    if (constants.recreate_open_hexagons) {
+      with.template operator()<true, false>();
+    } else if (constants.renew_failed) {
+      with.template operator()<false, true>();
     } else {
-      advance_all<false, PerMeso, Poly, false>(orientations, fields, stride, strain_compression,
-                                               constants, nullptr);
+      with.template operator()<false, false>();
     }
   };
   if (per_meso && polyhedron) {

@@ -87,8 +87,15 @@ const char* to_string(MesoVolume volume) {
   return volume == MesoVolume::polyhedron ? "polyhedron" : "box";
 }
 const char* to_string(Reactivation reactivation) {
-  return reactivation == Reactivation::integrate_open_geometry ? "integrate_open_geometry"
-                                                               : "recreate_from_lengths";
+  switch (reactivation) {
+    case Reactivation::integrate_open_geometry:
+      return "integrate_open_geometry";
+    case Reactivation::recreate_from_lengths:
+      return "recreate_from_lengths";
+    case Reactivation::renew_failed:
+      return "renew_failed";
+  }
+  return "unknown";
 }
 const char* to_string(CapillaryBridges bridges) {
   return bridges == CapillaryBridges::until_rupture ? "until_rupture" : "contributing_only";

@@ -34,6 +34,12 @@ enum class Reactivation {
   // While open, follow only the imposed lengths; re-create the hexagon (T1 = 0,
   // N2 = N1 cos(alpha)) as soon as such a configuration with non-negative overlaps fits them.
   recreate_from_lengths,
+  // Beyond the paper (which lets no new meso-structure appear): a meso-structure that fails (a
+  // hexagon opens or leaves the opening-angle range) is replaced in the same orientation by a
+  // virgin one, touching with no force. The gap the flow opened is forgotten, so the next
+  // compression in that direction is carried at once, as grains that separate find new
+  // neighbours; with the paper's rule the same gap has to be closed by as much compression.
+  renew_failed,
 };
 
 // Beyond V* ~ 1.85 the quartic of Eq. 27 rises again, which no capillary bridge between touching

@@ -70,6 +70,11 @@ RveModel::RveModel(const MicroParameters& parameters,
   constants_.volume_polyhedron = parameters_.volume == MesoVolume::polyhedron ? 1.0 : 0.0;
   constants_.recreate_open_hexagons =
       parameters_.reactivation == Reactivation::recreate_from_lengths;
+  constants_.renew_failed = parameters_.reactivation == Reactivation::renew_failed;
+  constants_.virgin.sin_alpha = std::sin(alpha0_);
+  constants_.virgin.cos_alpha = std::cos(alpha0_);
+  constants_.virgin.l_axis = 2.0 * (1.0 + 2.0 * constants_.virgin.cos_alpha);
+  constants_.virgin.l_lateral = 4.0 * constants_.virgin.sin_alpha;
   if (parameters_.water_content > 0.0) {
     capillary_ = std::make_shared<const CapillaryModel>(parameters_);
   }

@@ -349,11 +349,13 @@ CaseConfig read(const toml::table& root, const std::string& file) {
     p.volume = t.choice("volume", "polyhedron", {"polyhedron", "box"}) == "polyhedron"
                    ? micro::MesoVolume::polyhedron
                    : micro::MesoVolume::box;
-    p.reactivation =
+    const std::string reactivation =
         t.choice("reactivation", "integrate_open_geometry",
-                 {"integrate_open_geometry", "recreate_from_lengths"}) == "integrate_open_geometry"
-            ? micro::Reactivation::integrate_open_geometry
-            : micro::Reactivation::recreate_from_lengths;
+                 {"integrate_open_geometry", "recreate_from_lengths", "renew_failed"});
+    p.reactivation =
+        reactivation == "integrate_open_geometry" ? micro::Reactivation::integrate_open_geometry
+        : reactivation == "recreate_from_lengths" ? micro::Reactivation::recreate_from_lengths
+                                                  : micro::Reactivation::renew_failed;
     p.capillary_fit = t.choice("capillary_fit", "clamp_at_minimum",
                                {"clamp_at_minimum", "raw_polynomial"}) == "clamp_at_minimum"
                           ? micro::CapillaryFit::clamp_at_minimum
