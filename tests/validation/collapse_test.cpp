@@ -35,7 +35,7 @@ TEST(MultiscaleCollapse, CoarsePlaneStrainColumnRunsOutWithinStoredBounds) {
   EXPECT_GT(last.t_norm, 6.0);
   for (std::size_t k = 1; k < out.rows.size(); ++k)
     EXPECT_GE(out.rows[k].front_x, out.rows[k - 1].front_x - 0.5 * 0.01) << "row " << k;
-  // Stored bounds, measured here: [L] = 1.741, [H] = 0.984. With so few orientations the run-out
+  // Stored bounds, measured here: [L] = 1.595, [H] = 0.989. With so few orientations the run-out
   // depends on the quadrature itself: the same case gave [L] = 1.344 with the set's polar axis
   // along z instead of y, and 1.796 with 50 orientations; the bounds span that spread.
   // (Lube 2005 gives [L] = 1.2 and [H] = 1.0 at a = 1.)
@@ -45,6 +45,29 @@ TEST(MultiscaleCollapse, CoarsePlaneStrainColumnRunsOutWithinStoredBounds) {
   EXPECT_LE(last.H_norm, 1.0 + 0.5 * 0.01 / 0.1);
   // In the flow almost every meso-structure opens (see the README): the guard of that finding.
   EXPECT_LT(last.active_fraction, 0.2);
+}
+
+TEST(MultiscaleCollapse, RenewedMesostructuresKeepAStaticCoreAndShortenTheRunOut) {
+  // micro.reactivation = "renew_failed" (README, "Collapse results"): failed meso-structures
+  // come back as virgin ones, so the column stays frictional where it fails.
+  omp_set_num_threads(1);
+  const auto out = run_case_file<2>(
+      "collapse/cell500-plane-strain.toml",
+      {"micro.orientations=24", "output.particles=false", "micro.reactivation=\"renew_failed\""});
+  ASSERT_EQ(out.result.status, "completed");
+  const auto& last = out.rows.back();
+  std::printf("cell500 plane strain, 24 orientations, renewal: [L] = %.4f, [H] = %.4f\n",
+              last.L_norm, last.H_norm);
+  EXPECT_LT(out.result.settling_residual, 1e-9);
+  EXPECT_GT(last.t_norm, 6.0);
+  for (std::size_t k = 1; k < out.rows.size(); ++k)
+    EXPECT_GE(out.rows[k].front_x, out.rows[k - 1].front_x - 0.5 * 0.01) << "row " << k;
+  // Stored bounds, measured here: [L] = 1.239, [H] = 0.999, against 1.595 with the paper's rule
+  // (the test above). The back keeps its full height: a static core stays behind the wedge that
+  // fails, where the paper's rule lets the whole column creep.
+  EXPECT_GT(last.L_norm, 1.0);
+  EXPECT_LT(last.L_norm, 1.45);
+  EXPECT_GT(last.H_norm, 0.99);
 }
 
 }  // namespace
