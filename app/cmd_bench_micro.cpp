@@ -19,6 +19,7 @@
 
 #include "app/command_status.hpp"
 #include "app/exit_codes.hpp"
+#include "app/reactivation_option.hpp"
 #include "solver/micro/mesostructure.hpp"
 #include "solver/micro/rve.hpp"
 #include "solver/scenario/atomic_write.hpp"
@@ -46,6 +47,7 @@ struct BenchMicroOptions {
   int orientations = 500;
   double state_megabytes = 300.0;
   int repeats = 11;
+  micro::Reactivation reactivation = micro::Reactivation::integrate_open_geometry;
 };
 
 double median(std::vector<double> v) {
@@ -139,7 +141,9 @@ void run(const BenchMicroOptions& o) {
   try {
     auto set = std::make_shared<const micro::OrientationSet>(
         micro::OrientationSet::quadrature(o.orientations, 1));
-    const micro::RveModel model(micro::MicroParameters{}, set);
+    micro::MicroParameters parameters;
+    parameters.reactivation = o.reactivation;
+    const micro::RveModel model(parameters, set);
     Population population = make_population(model, o);
     const double updates = static_cast<double>(population.mesostructures);
     const int max_threads = std::max(1, std::min(2, omp_get_num_procs()));
@@ -168,6 +172,7 @@ void run(const BenchMicroOptions& o) {
          << "  \"what\": \"one sub-step per meso-structure: localisation (Eq. 7), hexagons A and B "
             "(elastic predictor, Coulomb test, plastic corrector, opening), Love-Weber, volume, "
             "stress accumulation; many particles' RVEs, state out of cache\",\n"
+         << "  \"reactivation\": \"" << micro::to_string(o.reactivation) << "\",\n"
          << "  \"orientations_per_particle\": " << set->size() << ",\n"
          << "  \"particles\": " << population.states.size() << ",\n"
          << "  \"state_megabytes\": " << updates * mutable_state_bytes / 1e6 << ",\n"
@@ -224,6 +229,7 @@ void register_bench_micro(CLI::App& bench) {
       ->capture_default_str();
   sub->add_option("--repeats", options->repeats, "timed passes (median reported)")
       ->capture_default_str();
+  add_reactivation_option(sub, &options->reactivation);
   sub->callback([options] { run(*options); });
 }
 

@@ -5,7 +5,6 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -15,6 +14,7 @@
 
 #include "app/command_status.hpp"
 #include "app/exit_codes.hpp"
+#include "app/reactivation_option.hpp"
 #include "solver/micro/element_test.hpp"
 #include "solver/scenario/atomic_write.hpp"
 
@@ -191,14 +191,7 @@ void register_element_command(CLI::App& app) {
                   "grain radius for capillary forces (m)")
       ->capture_default_str();
   sub->add_option("--seed", command->options.seed, "seed of the psi jitter")->capture_default_str();
-  const std::map<std::string, micro::Reactivation> reactivations = {
-      {"integrate_open_geometry", micro::Reactivation::integrate_open_geometry},
-      {"recreate_from_lengths", micro::Reactivation::recreate_from_lengths},
-      {"renew_failed", micro::Reactivation::renew_failed}};
-  sub->add_option("--reactivation", command->options.micro.reactivation,
-                  "how a failed meso-structure comes back (as micro.reactivation)")
-      ->transform(CLI::CheckedTransformer(reactivations, CLI::ignore_case))
-      ->default_str("integrate_open_geometry");
+  add_reactivation_option(sub, &command->options.micro.reactivation);
   sub->add_option("--out", command->out_dir, "output directory")->capture_default_str();
   sub->add_flag("--plot", command->plot, "also write element.png (q/p and eps_v vs strain)");
   sub->callback([command] { run(*command); });

@@ -98,9 +98,7 @@ void advance_all(const OrientationSet& orientations, double* __restrict fields, 
   const HexagonUpdate ub_step = advance_hexagon<Recreate>(                                     \
       ln_imposed, lw_imposed, HexagonState{b_ov1[m], b_ov2[m], b_s[m], b_c[m], b_t[m]}, hk);   \
   /* Reactivation::renew_failed: a failed meso-structure is replaced by a virgin one. */       \
-  const double failed =                                                                        \
-      ua_step.forces.contributing * ub_step.forces.contributing < 0.5 ? 1.0 : 0.0;             \
-  const bool renew = Renew && failed > 0.5;                                                    \
+  const bool renew = Renew && ua_step.forces.contributing * ub_step.forces.contributing < 0.5; \
   const double ln = renew ? virgin.l_axis : ln_imposed;                                        \
   const double lt = renew ? virgin.l_lateral : lt_imposed;                                     \
   const double lw = renew ? virgin.l_lateral : lw_imposed;                                     \

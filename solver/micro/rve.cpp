@@ -117,13 +117,13 @@ RveState RveModel::virgin_state() const {
   state.count = orientations_->size();
   state.stride = orientations_->stride();
   state.fields.assign(static_cast<std::size_t>(meso_field_count * state.stride), 0.0);
-  const double s = std::sin(alpha0_), c = std::cos(alpha0_);
+  const double s = constants_.virgin.sin_alpha, c = constants_.virgin.cos_alpha;
   const auto fill = [&](MesoField f, double value) {
     for (int m = 0; m < state.stride; ++m) state.at(f, m) = value;
   };
-  fill(MesoField::l_n, 2.0 * (1.0 + 2.0 * c));  // Eq. 9 with d = 2r
-  fill(MesoField::l_t, 4.0 * s);
-  fill(MesoField::l_w, 4.0 * s);
+  fill(MesoField::l_n, constants_.virgin.l_axis);  // Eq. 9 with d = 2r
+  fill(MesoField::l_t, constants_.virgin.l_lateral);
+  fill(MesoField::l_w, constants_.virgin.l_lateral);
   fill(MesoField::a_sin_alpha, s);
   fill(MesoField::a_cos_alpha, c);
   fill(MesoField::b_sin_alpha, s);
