@@ -88,4 +88,27 @@ TEST(CommandLine, ParticleLeavingTheDomainExitsThreeAndSaysWhere) {
   std::filesystem::remove_all(out);
 }
 
+TEST(CommandLine, ElementTakesTheReactivationRuleByItsCaseFileName) {
+  // The rule is taken by its case-file name and named in summary.json; a wrong name exits 2,
+  // names the option and writes nothing.
+  const auto out = scratch("element_renew");
+  const auto log = std::filesystem::temp_directory_path() / "mesosph_cli_element.log";
+  ASSERT_EQ(run_mesosph("element triaxial --p0 1000 --orientations 50 --strain 0.002 "
+                        "--reactivation renew_failed --out " +
+                            out.string(),
+                        log),
+            0)
+      << read_text(log);
+  EXPECT_NE(read_text(out / "summary.json").find("\"reactivation\": \"renew_failed\""),
+            std::string::npos);
+  std::filesystem::remove_all(out);
+  const auto bad = scratch("element_bad");
+  const auto err = std::filesystem::temp_directory_path() / "mesosph_cli_element_bad.log";
+  EXPECT_EQ(run_mesosph("element triaxial --reactivation renew --out " + bad.string(), log, err),
+            2);
+  const std::string message = read_text(err);
+  EXPECT_NE(message.find("--reactivation: 'renew' is not one of"), std::string::npos) << message;
+  EXPECT_FALSE(std::filesystem::exists(bad));
+}
+
 }  // namespace
