@@ -6,20 +6,26 @@
 #include <omp.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "tests/validation/validation_support.hpp"
 
 namespace mesosph::validation {
 namespace {
 
-TEST(MultiscaleCollapse, CoarsePlaneStrainColumnRunsOutWithinStoredBounds) {
+// cell500-plane-strain at 24 orientations with extra overrides, checked for what any rule must
+// give: both stages complete, the RVEs settle without losing a contact, and the front spreads to
+// [t] = 6 without ever retreating.
+auto coarse_collapse(std::vector<std::string> overrides) {
   // 100 particles: one thread does it best, and ctest runs tests side by side (results do not
   // depend on the thread count).
   omp_set_num_threads(1);
-  const auto out = run_case_file<2>("collapse/cell500-plane-strain.toml",
-                                    {"micro.orientations=24", "output.particles=false"});
-  ASSERT_EQ(out.result.status, "completed");
-  ASSERT_GE(out.rows.size(), 100u);
+  overrides.insert(overrides.end(), {"micro.orientations=24", "output.particles=false"});
+  auto out = run_case_file<2>("collapse/cell500-plane-strain.toml", overrides);
+  EXPECT_EQ(out.result.status, "completed");
+  EXPECT_GE(out.rows.size(), 100u);
+  if (out.rows.empty()) return out;
   const auto& first = out.rows.front();
   const auto& last = out.rows.back();
   std::printf(
@@ -35,6 +41,13 @@ TEST(MultiscaleCollapse, CoarsePlaneStrainColumnRunsOutWithinStoredBounds) {
   EXPECT_GT(last.t_norm, 6.0);
   for (std::size_t k = 1; k < out.rows.size(); ++k)
     EXPECT_GE(out.rows[k].front_x, out.rows[k - 1].front_x - 0.5 * 0.01) << "row " << k;
+  return out;
+}
+
+TEST(MultiscaleCollapse, CoarsePlaneStrainColumnRunsOutWithinStoredBounds) {
+  const auto out = coarse_collapse({});
+  ASSERT_FALSE(out.rows.empty());
+  const auto& last = out.rows.back();
   // Stored bounds, measured here: [L] = 1.595, [H] = 0.989. With so few orientations the run-out
   // depends on the quadrature itself: the same case gave [L] = 1.344 with the set's polar axis
   // along z instead of y, and 1.796 with 50 orientations; the bounds span that spread.
@@ -50,18 +63,9 @@ TEST(MultiscaleCollapse, CoarsePlaneStrainColumnRunsOutWithinStoredBounds) {
 TEST(MultiscaleCollapse, RenewedMesostructuresKeepAStaticCoreAndShortenTheRunOut) {
   // micro.reactivation = "renew_failed" (README, "Collapse results"): failed meso-structures
   // come back as virgin ones, so the column stays frictional where it fails.
-  omp_set_num_threads(1);
-  const auto out = run_case_file<2>(
-      "collapse/cell500-plane-strain.toml",
-      {"micro.orientations=24", "output.particles=false", "micro.reactivation=\"renew_failed\""});
-  ASSERT_EQ(out.result.status, "completed");
+  const auto out = coarse_collapse({"micro.reactivation=\"renew_failed\""});
+  ASSERT_FALSE(out.rows.empty());
   const auto& last = out.rows.back();
-  std::printf("cell500 plane strain, 24 orientations, renewal: [L] = %.4f, [H] = %.4f\n",
-              last.L_norm, last.H_norm);
-  EXPECT_LT(out.result.settling_residual, 1e-9);
-  EXPECT_GT(last.t_norm, 6.0);
-  for (std::size_t k = 1; k < out.rows.size(); ++k)
-    EXPECT_GE(out.rows[k].front_x, out.rows[k - 1].front_x - 0.5 * 0.01) << "row " << k;
   // Stored bounds, measured here: [L] = 1.239, [H] = 0.999, against 1.595 with the paper's rule
   // (the test above). The back keeps its full height: a static core stays behind the wedge that
   // fails, where the paper's rule lets the whole column creep.
