@@ -119,8 +119,9 @@ TEST(Renewal, DrainedTriaxialAtOneKilopascalKeepsItsFriction) {
       "%.3f (100 kPa)\n",
       late_mean(paper, active), late_mean(renewed_low, ratio), late_mean(renewed_high, ratio));
   EXPECT_LT(late_mean(paper, active), 0.01);
-  // The load is carried: on average the control holds the lateral stress at p0 (single steps
-  // miss it by up to about 10 %, as renewals switch meso-structures on and off).
+  // The load is carried: on average the control holds the lateral stress at p0. Single steps
+  // can miss it widely (up to 74 % with `mesosph element triaxial --p0 1000 --orientations 200
+  // --reactivation renew_failed`), as renewals switch meso-structures on and off.
   const auto lateral = [](const ElementRecord& row) {
     return -0.5 * (row.stress(0, 0) + row.stress(1, 1));
   };
