@@ -11,11 +11,18 @@
 namespace mesosph::app {
 
 inline void add_reactivation_option(CLI::App* command, micro::Reactivation* reactivation) {
-  static const std::map<std::string, micro::Reactivation> names = {
-      {"integrate_open_geometry", micro::Reactivation::integrate_open_geometry},
-      {"recreate_from_lengths", micro::Reactivation::recreate_from_lengths},
-      {"renew_failed", micro::Reactivation::renew_failed}};
-  const std::string choices = "integrate_open_geometry | recreate_from_lengths | renew_failed";
+  // The names are micro::to_string's, which the case file also reads.
+  static const std::map<std::string, micro::Reactivation> names = [] {
+    std::map<std::string, micro::Reactivation> by_name;
+    for (const micro::Reactivation rule :
+         {micro::Reactivation::integrate_open_geometry, micro::Reactivation::recreate_from_lengths,
+          micro::Reactivation::renew_failed}) {
+      by_name.emplace(micro::to_string(rule), rule);
+    }
+    return by_name;
+  }();
+  std::string choices;
+  for (const auto& [name, rule] : names) choices += (choices.empty() ? "" : " | ") + name;
   const CLI::Validator known(
       [choices](std::string& value) {
         return names.count(value) != 0 ? std::string() : "'" + value + "' is not one of " + choices;
