@@ -52,6 +52,7 @@ void run_element(const micro::ElementTestOptions& options, Outcome& out) {
     out.curve.y.push_back(row.q_over_p);
   }
   if (!std::isfinite(r.peak_q_over_p)) out.status = "failed: q/p is not finite";
+  if (!r.stopped.empty()) out.status = r.stopped;
 }
 
 template <int Dim>

@@ -76,6 +76,7 @@ std::string summary_json(const ElementCommand& c, const micro::ElementResult& r)
   json << std::setprecision(10);
   json << "{\n"
        << "  \"test\": \"" << c.test << "\",\n"
+       << "  \"status\": \"" << (r.stopped.empty() ? "completed" : r.stopped) << "\",\n"
        << "  \"sign_convention\": \"axial_strain, volumetric_strain, p, q compression-positive; "
           "sigma_* tension-positive\",\n"
        << "  \"p0_Pa\": " << c.options.p0 << ",\n"
@@ -157,6 +158,12 @@ void run(const ElementCommand& command) {
         c.test.c_str(), result.orientations, result.peak_q_over_p, result.phi_peak_deg,
         100.0 * result.axial_strain_at_peak, result.bulk_modulus, result.wall_time_s,
         dir.string().c_str());
+    if (!result.stopped.empty()) {
+      std::cerr << "mesosph element: " << result.stopped
+                << " (element.csv ends at the last step that held it)\n";
+      set_exit_code(kExitUnstable);
+      return;
+    }
     set_exit_code(kExitOk);
   } catch (const std::invalid_argument& error) {
     std::cerr << "mesosph element: " << with_option_names(error.what()) << '\n';

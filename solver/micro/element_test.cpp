@@ -37,6 +37,25 @@ ElementRecord make_record(const Eigen::Matrix3d& strain, const Eigen::Matrix3d& 
   return r;
 }
 
+// Why a stress-controlled step cannot be recorded, or empty. Once no meso-structure is in
+// contact the RVE carries no stress, and no strain increment short of closing the opened gaps
+// brings the held stress back; a residual above p0 means the control has lost the stress path
+// (the steps after it jump to many times p0 as gaps close all at once). Both are the sample
+// disintegrating at this confinement, not a result.
+std::string control_lost(ElementTestKind kind, const MixedResult& step, double active, double p0) {
+  const char* held = kind == ElementTestKind::shear ? "normal stress" : "lateral stress";
+  std::ostringstream why;
+  if (active <= 0.0) {
+    why << "every meso-structure has opened: the RVE carries no stress and cannot hold the " << held
+        << " p0 = " << p0 << " Pa";
+  } else if (step.residual > p0) {
+    why << "the " << held << " can no longer be held: off by " << step.residual
+        << " Pa, more than p0 = " << p0 << " Pa, with " << 100.0 * active
+        << " % of the meso-structures active";
+  }
+  return why.str();
+}
+
 }  // namespace
 
 ElementTestKind parse_element_test(const std::string& name) {
@@ -147,6 +166,16 @@ ElementResult run_element_test(const ElementTestOptions& o) {
       guess = r.strain_increment;  // previous increment: the guess for the next one
       strain += from_voigt(r.strain_increment);
       const double axial = o.kind == ElementTestKind::shear ? 2.0 * strain(0, 2) : -strain(2, 2);
+      if (o.kind != ElementTestKind::oedometer) {
+        const std::string lost = control_lost(o.kind, r, state.active_fraction, o.p0);
+        if (!lost.empty()) {
+          std::ostringstream where;
+          where << "stopped at " << (o.kind == ElementTestKind::shear ? "shear" : "axial")
+                << " strain " << 100.0 * axial << " %: " << lost;
+          result.stopped = where.str();
+          break;
+        }
+      }
       rows.push_back(make_record(strain, r.stress, state.active_fraction, r.residual, axial));
     }
     result.rve_updates = controller.evaluations();

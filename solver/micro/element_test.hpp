@@ -52,6 +52,11 @@ struct ElementResult {
   double max_control_residual = 0.0;  // Pa
   long rve_updates = 0;               // RVE updates spent, mixed-control trials included
   double wall_time_s = 0.0;
+  // Empty when the test reached its final strain. Otherwise why and at which strain it stopped:
+  // a stress-controlled test stops once its RVE can no longer carry the held stress (every
+  // meso-structure open, or the control off by more than p0); `records` end at the last step
+  // that still held it.
+  std::string stopped;
 };
 
 ElementResult run_element_test(const ElementTestOptions& options);

@@ -89,8 +89,9 @@ TEST(Renewal, ThePapersRuleFirstClosesTheGap) {
 
 TEST(Renewal, DrainedTriaxialAtOneKilopascalKeepsItsFriction) {
   // At a column's stresses the paper's rule loses every meso-structure within a few per cent of
-  // axial strain; renewed meso-structures keep carrying the load, so the stress ratio between 5
-  // and 10 % strain stays near the one at 100 kPa (a cohesionless frictional material).
+  // axial strain, and the test stops there; renewed meso-structures keep carrying the load, so
+  // the stress ratio between 5 and 10 % strain stays near the one at 100 kPa (a cohesionless
+  // frictional material).
   const auto run = [](Reactivation rule, double p0) {
     ElementTestOptions options;
     options.kind = ElementTestKind::triaxial;
@@ -115,10 +116,14 @@ TEST(Renewal, DrainedTriaxialAtOneKilopascalKeepsItsFriction) {
   const ElementResult renewed_low = run(Reactivation::renew_failed, 1e3);
   const ElementResult renewed_high = run(Reactivation::renew_failed, 1e5);
   std::printf(
-      "5-10 %% strain: paper's rule at 1 kPa active %.4f; renewal q/p %.3f (1 kPa), "
-      "%.3f (100 kPa)\n",
-      late_mean(paper, active), late_mean(renewed_low, ratio), late_mean(renewed_high, ratio));
-  EXPECT_LT(late_mean(paper, active), 0.01);
+      "paper's rule at 1 kPa: %s\n5-10 %% strain: renewal q/p %.3f (1 kPa), %.3f (100 kPa)\n",
+      paper.stopped.c_str(), late_mean(renewed_low, ratio), late_mean(renewed_high, ratio));
+  ASSERT_FALSE(paper.stopped.empty());
+  EXPECT_LT(paper.records.back().axial_strain, 0.05);
+  EXPECT_LT(paper.records.back().active_fraction, 0.05);
+  EXPECT_TRUE(renewed_low.stopped.empty()) << renewed_low.stopped;
+  EXPECT_TRUE(renewed_high.stopped.empty()) << renewed_high.stopped;
+  EXPECT_GT(late_mean(renewed_low, active), 0.5);
   // The load is carried: on average the control holds the lateral stress at p0. Single steps
   // can miss it widely (up to 74 % with `mesosph element triaxial --p0 1000 --orientations 200
   // --reactivation renew_failed`), as renewals switch meso-structures on and off.

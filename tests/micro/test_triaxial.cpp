@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "solver/micro/element_test.hpp"
 #include "solver/micro/mesostructure.hpp"
@@ -213,6 +214,40 @@ TEST(ModelOptions, AlternativesOfHmodelAreSwitchableAndBehaveAsReported) {
   EXPECT_NEAR(box.bulk_modulus / reference.bulk_modulus,
               virgin_volume(alpha0, 1.0) / virgin_volume(alpha0, 0.0), 1e-3);
   EXPECT_NE(old_closure.peak_q_over_p, reference.peak_q_over_p);
+}
+
+TEST(DrainedTriaxial, StopsWhereTheRveCanNoLongerHoldTheLateralStress) {
+  // At 1 kPa the contacts overlap by about 1e-6 r: 52 meso-structures all open within 0.08 % of
+  // axial strain. With none in contact the RVE carries no stress, so no lateral strain holds p0:
+  // the test stops there and keeps only the steps that held it.
+  ElementTestOptions options;
+  options.kind = ElementTestKind::triaxial;
+  options.p0 = 1e3;
+  options.orientations = 52;
+  options.final_strain = 0.01;
+  options.strain_step = 1e-5;
+  const ElementResult r = run_element_test(options);
+  std::printf("%s\n", r.stopped.c_str());
+  ASSERT_FALSE(r.stopped.empty());
+  EXPECT_NE(r.stopped.find("every meso-structure has opened"), std::string::npos);
+  const ElementRecord& last = r.records.back();
+  EXPECT_GT(last.axial_strain, 5e-4);
+  EXPECT_LT(last.axial_strain, 1e-3);
+  EXPECT_GT(last.active_fraction, 0.0);
+  // What is kept still holds the lateral stress within p0, and nothing is many times p0.
+  for (const ElementRecord& row : r.records) {
+    ASSERT_LE(row.control_residual, options.p0) << "at axial strain " << row.axial_strain;
+    ASSERT_LT(row.p, 5.0 * options.p0) << "at axial strain " << row.axial_strain;
+  }
+  // The peak comes from those steps: q/p about 1.96 (3.8 % of the meso-structures active).
+  EXPECT_NEAR(r.peak_q_over_p, 1.96, 0.05);
+  EXPECT_LT(r.axial_strain_at_peak, last.axial_strain);
+  // At 100 kPa and 200 orientations the same test reaches its final strain.
+  options.p0 = 1e5;
+  options.orientations = 200;
+  options.final_strain = 0.1;
+  options.strain_step = 1e-4;
+  EXPECT_TRUE(run_element_test(options).stopped.empty());
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // says where and when, and leaves no NaN in its outputs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -109,6 +110,27 @@ TEST(CommandLine, ElementTakesTheReactivationRuleByItsCaseFileName) {
   const std::string message = read_text(err);
   EXPECT_NE(message.find("--reactivation: 'renew' is not one of"), std::string::npos) << message;
   EXPECT_FALSE(std::filesystem::exists(bad));
+}
+
+TEST(CommandLine, ElementStopsWithExitThreeWhenTheLateralStressIsLost) {
+  // 52 meso-structures at 1 kPa all open by 0.08 % strain: exit 3, the message and summary.json
+  // say where, and element.csv ends at the last step that held the lateral stress.
+  const auto out = scratch("element_lost");
+  const auto log = std::filesystem::temp_directory_path() / "mesosph_cli_element_lost.log";
+  const auto err = std::filesystem::temp_directory_path() / "mesosph_cli_element_lost.err";
+  EXPECT_EQ(run_mesosph("element triaxial --p0 1000 --orientations 52 --step 1e-5 --strain 0.01 "
+                        "--out " +
+                            out.string(),
+                        log, err),
+            3);
+  const std::string message = read_text(err);
+  EXPECT_NE(message.find("stopped at axial strain 0.07"), std::string::npos) << message;
+  EXPECT_NE(message.find("cannot hold the lateral stress"), std::string::npos) << message;
+  EXPECT_NE(read_text(out / "summary.json").find("\"status\": \"stopped at axial strain"),
+            std::string::npos);
+  const std::string csv = read_text(out / "element.csv");
+  EXPECT_LT(std::count(csv.begin(), csv.end(), '\n'), 100);
+  std::filesystem::remove_all(out);
 }
 
 }  // namespace
