@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <system_error>
 
 #include "app/command_status.hpp"
 #include "app/console.hpp"
@@ -512,6 +513,7 @@ void register_run_command(CLI::App& app) {
                                           ? std::filesystem::path("out") / config.name
                                           : std::filesystem::path(options->out_dir);
     const scenario::Checkpoint* from = resume ? &resume->checkpoint : nullptr;
+    const bool out_existed = std::filesystem::exists(out);
     try {
       std::filesystem::create_directories(out);
       int code;
@@ -527,6 +529,14 @@ void register_run_command(CLI::App& app) {
       set_exit_code(code);
     } catch (const scenario::CheckpointError& e) {
       std::cerr << "error: " << e.what() << "\n";
+      set_exit_code(kExitBadInput);
+    } catch (const scenario::CaseError& e) {
+      // Found while building the scene (an initial stress the material cannot carry): bad input.
+      // Nothing has been written yet; remove the output directory if this call made it.
+      std::cerr << "error: " << e.what() << "\n";
+      std::error_code ignored;
+      if (!out_existed && std::filesystem::is_empty(out, ignored))
+        std::filesystem::remove(out, ignored);
       set_exit_code(kExitBadInput);
     } catch (const std::exception& e) {
       std::cerr << "error: " << e.what() << "\n";

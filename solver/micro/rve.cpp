@@ -223,6 +223,20 @@ Eigen::Matrix3d RveModel::confine(RveState& state, const Eigen::Matrix3d& target
     guess = result.strain_increment;
     applied += control.frame * from_voigt(result.strain_increment) * control.frame.transpose();
   }
+  // The controller keeps its best trial where no strain meets the goal. A stress ratio beyond
+  // what the RVE carries opens its meso-structures on the way and would leave it without the
+  // target's stress (at 1 kPa and 100 orientations, K0 = 0.2 ends at a quarter off, 0.1 at no
+  // stress at all): refuse it. A few per mille are normal (groups of meso-structures fail
+  // within one ramp step).
+  const double miss = (stress(state) - target).cwiseAbs().maxCoeff();
+  if (miss > confinement_tolerance * highest) {
+    std::ostringstream message;
+    message << "confine: the RVE cannot carry the target stress (principal compressions " << lowest
+            << " to " << highest << " Pa): its meso-structures open on the way ("
+            << 100.0 * state.active_fraction << " % left active) and it stays " << miss
+            << " Pa off; a lateral ratio nearer 1 keeps it within its strength";
+    throw std::invalid_argument(message.str());
+  }
   return applied;
 }
 

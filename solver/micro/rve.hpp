@@ -120,7 +120,10 @@ class RveModel {
   // Confines `state` to a target stress (tension-positive, symmetric, material frame):
   // isotropic state at the least compressive principal stress, then a stress-controlled path in
   // the principal frame to the target (e.g. K0). Returns the strain applied (tension-positive).
+  // Throws std::invalid_argument if the RVE ends further than confinement_tolerance times the
+  // largest principal compression from the target (a stress ratio beyond its strength).
   Eigen::Matrix3d confine(RveState& state, const Eigen::Matrix3d& target_stress) const;
+  static constexpr double confinement_tolerance = 0.02;
 
   // Strain-driven update: tension-positive symmetric strain increment in the material frame, split
   // into sub-steps of at most parameters().max_strain_increment. Returns the tension-positive

@@ -3,11 +3,13 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 
 #include "solver/material/drucker_prager.hpp"
 #include "solver/material/linear_elastic.hpp"
 #include "solver/material/rve_material.hpp"
 #include "solver/material/tait_fluid.hpp"
+#include "solver/scenario/case_error.hpp"
 
 namespace mesosph::scenario {
 
@@ -136,7 +138,16 @@ BuiltScene<Dim> build_scene(const CaseConfig& config) {
         p.density[idx] = scene.material->is_fluid() ? scene.material->wall_density(s) : rho0;
         p.mass[idx] = p.density[idx] * volume;
       }
-  scene.material->initialise(p.stress);
+  try {
+    scene.material->initialise(p.stress);
+  } catch (const std::invalid_argument& e) {
+    // An initial stress the material cannot carry (a 3D-H RVE confined beyond its strength) is
+    // the case's fault: name the key that set it.
+    throw CaseError(
+        config.file.string(),
+        config.initial_stress.lateral_ratio >= 0.0 ? "initial_stress.lateral_ratio" : "material",
+        e.what());
+  }
 
   // Walls: enough layers of dummy particles to fill the kernel support.
   const int layers = static_cast<int>(std::ceil(2.0 * config.sph.smoothing_length() / dx));

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 
 #include "solver/micro/element_test.hpp"
@@ -159,6 +160,32 @@ TEST(Confinement, AnisotropicTargetIsReachedByTheStressPath) {
   RveState iso;
   model.confine(iso, -2e5 * Eigen::Matrix3d::Identity());
   EXPECT_LT((model.stress(iso) + 2e5 * Eigen::Matrix3d::Identity()).norm(), 1e-9 * 2e5);
+}
+
+TEST(Confinement, RefusesAStressRatioBeyondTheRvesStrength) {
+  // q/p = 3 (1 - K0) / (1 + 2 K0): 0.88 at K0 = 0.445 is carried (some meso-structures open on
+  // the way), 2.25 at K0 = 0.1 is beyond the peak, and the path ends with every meso-structure
+  // open and no stress: refused, not returned.
+  const RveModel model(MicroParameters{},
+                       std::make_shared<const OrientationSet>(OrientationSet::quadrature(100, 1)));
+  const auto geostatic = [](double k0) {
+    Eigen::Matrix3d target = Eigen::Matrix3d::Zero();
+    target(0, 0) = target(1, 1) = -k0 * 1e3;
+    target(2, 2) = -1e3;
+    return target;
+  };
+  RveState state;
+  model.confine(state, geostatic(0.445));
+  EXPECT_LT((model.stress(state) - geostatic(0.445)).cwiseAbs().maxCoeff(), 0.01e3);
+  EXPECT_LT(state.active_fraction, 1.0);
+  EXPECT_GT(state.active_fraction, 0.5);
+  try {
+    model.confine(state, geostatic(0.1));
+    ADD_FAILURE() << "K0 = 0.1 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot carry the target stress"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(SimpleShear, ReachesAPeakShearStressRatio) {

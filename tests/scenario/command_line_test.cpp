@@ -133,4 +133,24 @@ TEST(CommandLine, ElementStopsWithExitThreeWhenTheLateralStressIsLost) {
   std::filesystem::remove_all(out);
 }
 
+TEST(CommandLine, AnInitialStressTheRveCannotCarryIsBadInput) {
+  // K0 = 0.1 is a stress ratio beyond the RVE's strength: confining along it opens the
+  // meso-structures. Found while the scene is built, it is still the case's fault: exit 2, the
+  // key named, and no output directory left behind.
+  const auto out = scratch("k0_beyond_strength");
+  const auto log = std::filesystem::temp_directory_path() / "mesosph_cli_k0.log";
+  const auto err = std::filesystem::temp_directory_path() / "mesosph_cli_k0.err";
+  EXPECT_EQ(run_mesosph("run " MESOSPH_CASES_DIR "/collapse/cell500-plane-strain.toml --out " +
+                            out.string() +
+                            " --set micro.orientations=24 --set initial_stress.lateral_ratio=0.1",
+                        log, err),
+            2);
+  const std::string message = read_text(err);
+  EXPECT_NE(message.find("cell500-plane-strain.toml: initial_stress.lateral_ratio: "),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("the RVE cannot carry the target stress"), std::string::npos) << message;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 }  // namespace
