@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/cmd_bench_accuracy.hpp"
+#include "app/cmd_bench_cases.hpp"
 #include "app/cmd_bench_sph.hpp"
 #include "app/cmd_bench_stability.hpp"
 #ifdef MESOSPH_HAVE_VIZ
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
   register_bench_micro(*bench);
   register_bench_stability(*bench);
   register_bench_accuracy(*bench);
+  register_bench_cases(*bench);
 #ifdef MESOSPH_HAVE_VIZ
   register_bench_render(*bench);
 #endif

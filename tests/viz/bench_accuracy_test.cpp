@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "png_image.hpp"
+#include "tests/support/csv_rows.hpp"
 #include "tests/support/mesosph_binary.hpp"
 
 namespace mesosph::viz {
@@ -25,51 +26,9 @@ Outcome mesosph(const std::string& arguments, const fs::path& log) {
   return mesosph::testing::run_mesosph_captured(arguments, log);
 }
 
-// A CSV line split at commas outside double quotes.
-std::vector<std::string> fields_of(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (c == '"') {
-      if (quoted && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else {
-        quoted = !quoted;
-      }
-    } else if (c == ',' && !quoted) {
-      fields.emplace_back();
-    } else {
-      fields.back() += c;
-    }
-  }
-  return fields;
-}
-
-using Row = std::map<std::string, std::string>;
-
-std::vector<Row> read_csv(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  const std::vector<std::string> header = fields_of(line);
-  std::vector<Row> rows;
-  while (std::getline(in, line)) {
-    const std::vector<std::string> values = fields_of(line);
-    EXPECT_EQ(values.size(), header.size()) << line;
-    Row row;
-    for (std::size_t k = 0; k < header.size() && k < values.size(); ++k) row[header[k]] = values[k];
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-double number(const Row& row, const std::string& column) {
-  const std::string& text = row.at(column);
-  EXPECT_FALSE(text.empty()) << column << " is blank";
-  return text.empty() ? -1.0 : std::stod(text);
-}
+using mesosph::testing::number;
+using mesosph::testing::read_csv;
+using mesosph::testing::Row;
 
 fs::path scratch(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("mesosph_bench_accuracy_" + name);
