@@ -47,7 +47,7 @@ struct CaseRow {
   int mesostructures = 0;  // per RVE; 0 for a continuum material
   double end_t_norm = 0.0;
   scenario::RunResult result;
-  double rve_share = 0.0;       // stress update / wall time
+  double rve_share = 0.0;       // stress update / the whole step loop
   double deferred_share = 0.0;  // RVE updates the lazy rule deferred
   double lube_L = NAN, lube_H = NAN;
 };
