@@ -385,6 +385,7 @@ CaseConfig read(const toml::table& root, const std::string& file) {
     s.viscosity_epsilon = t.number("viscosity_epsilon", 0.1, 0.0, 1.0, true);
     s.clumping_limit = t.number("clumping_limit", 0.1, 0.0, 0.9);
     s.stop_on_clumping = t.choice("on_clumping", "warn", {"warn", "stop"}) == "stop";
+    s.density_floor = t.number("density_floor", 0.02, 0.0, 0.9);
     const auto rate = t.choice("stress_rate", "green_naghdi", {"green_naghdi", "jaumann"});
     s.stress_rate = rate == "jaumann" ? sph::StressRate::jaumann : sph::StressRate::green_naghdi;
     s.continuity = t.choice("continuity", "mass", {"mass", "volume"}) == "volume"

@@ -520,6 +520,8 @@ template <int Dim>
 void Simulation<Dim>::check_stability() {
   const auto& p = scene_.particles;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+  const double reference_density = scene_.material->reference_density();
+  const double density_floor = scene_.sph.density_floor * reference_density;
   std::ptrdiff_t bad = n;
 #pragma omp parallel for reduction(min : bad) schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
@@ -527,7 +529,7 @@ void Simulation<Dim>::check_stability() {
                         p.stress[i].allFinite() && std::isfinite(p.density[i]);
     const bool inside = (p.position[i].array() >= scene_.domain_min.array()).all() &&
                         (p.position[i].array() <= scene_.domain_max.array()).all();
-    if (!finite || !inside) bad = std::min(bad, i);
+    if (!finite || !inside || p.density[i] < density_floor) bad = std::min(bad, i);
   }
   if (bad < n) {
     const std::size_t i = static_cast<std::size_t>(bad);
@@ -540,11 +542,25 @@ void Simulation<Dim>::check_stability() {
       quantity = "stress is not finite";
     else if (!std::isfinite(p.density[i]))
       quantity = "density is not finite";
+    else if (p.density[i] < density_floor)
+      quantity = "runaway density";
     else
       quantity = "position left the domain";
     std::string where = "at (";
     for (int d = 0; d < Dim; ++d) where += (d ? ", " : "") + std::to_string(p.position[i][d]);
     where += ") m";
+    if (quantity == "runaway density") {
+      char detail[240];
+      std::snprintf(detail, sizeof detail,
+                    ": %.3g kg/m^3, %.2g of the reference, below sph.density_floor = %.3g%s",
+                    p.density[i], p.density[i] / reference_density, scene_.sph.density_floor,
+                    scene_.sph.continuity == ContinuityForm::mass
+                        ? " (the mass form of the continuity equation lets a dilating particle "
+                          "next to denser ones lose density without bound; sph.continuity = "
+                          "\"volume\" does not)"
+                        : "");
+      where += detail;
+    }
     throw InstabilityError(time_, steps_, p.id[i], quantity, where);
   }
   const EnergyState e = energy();

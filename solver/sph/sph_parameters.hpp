@@ -31,6 +31,12 @@ struct SphParameters {
   // stop_on_clumping is set. 0 disables the check.
   double clumping_limit = 0.1;
   bool stop_on_clumping = false;
+  // A material particle whose density falls below this fraction of the material's reference
+  // density has run away, not dilated: the run stops there. With the mass form a dilating
+  // particle next to denser ones loses density without bound and the time step with it (a
+  // tall column: 1 % of the reference and dt at a tenth within 0.05 s); flowing granular
+  // columns keep 20-30 %. 0 disables the check.
+  double density_floor = 0.02;
   double smoothing_length() const { return h_over_spacing * spacing; }
 };
 

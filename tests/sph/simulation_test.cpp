@@ -1,12 +1,15 @@
-// Pairwise forces conserve momentum; results do not depend on the thread count.
+// Pairwise forces conserve momentum; results do not depend on the thread count; a particle whose
+// density runs away stops the run.
 #include "solver/sph/simulation.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
 
 #include <random>
+#include <string>
 
 #include "solver/material/linear_elastic.hpp"
+#include "solver/sph/instability.hpp"
 
 namespace mesosph::sph {
 namespace {
@@ -94,6 +97,34 @@ TEST(Simulation, ResultsDoNotDependOnTheThreadCount) {
     worst = std::max(worst, (one.stress[i] - two.stress[i]).norm() * 1e-9);
   }
   EXPECT_LE(worst, 1e-15);
+}
+
+TEST(Simulation, StopsWhereAParticlesDensityRunsAway) {
+  // Below sph.density_floor (2 % of the reference by default) a particle's density has run away,
+  // not dilated: the step that finds it stops the run, naming the particle and the way out.
+  const auto quantity_after_a_step = [](double density_ratio, double floor) -> std::string {
+    Scene<2> scene = free_block<2>(5);
+    scene.sph.density_floor = floor;
+    scene.particles.density[37] = density_ratio * 2000.0;
+    Simulation<2> sim(scene);
+    try {
+      sim.step();
+    } catch (const InstabilityError& e) {
+      if (e.quantity() == "runaway density") {
+        EXPECT_EQ(e.particle(), 37);
+        EXPECT_NE(std::string(e.what()).find("of the reference, below sph.density_floor = 0.02"),
+                  std::string::npos)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find("sph.continuity = \"volume\""), std::string::npos)
+            << e.what();
+      }
+      return e.quantity();
+    }
+    return "";
+  };
+  EXPECT_EQ(quantity_after_a_step(0.01, 0.02), "runaway density");
+  EXPECT_NE(quantity_after_a_step(0.03, 0.02), "runaway density");
+  EXPECT_NE(quantity_after_a_step(0.01, 0.0), "runaway density");  // the check off
 }
 
 }  // namespace
