@@ -550,7 +550,7 @@ void Simulation<Dim>::check_stability() {
     for (int d = 0; d < Dim; ++d) where += (d ? ", " : "") + std::to_string(p.position[i][d]);
     where += ") m";
     if (quantity == "runaway density") {
-      char detail[240];
+      char detail[320];
       std::snprintf(detail, sizeof detail,
                     ": %.3g kg/m^3, %.2g of the reference, below sph.density_floor = %.3g%s",
                     p.density[i], p.density[i] / reference_density, scene_.sph.density_floor,
