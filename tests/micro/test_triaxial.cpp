@@ -244,9 +244,11 @@ TEST(ModelOptions, AlternativesOfHmodelAreSwitchableAndBehaveAsReported) {
 }
 
 TEST(DrainedTriaxial, StopsWhereTheRveCanNoLongerHoldTheLateralStress) {
-  // At 1 kPa the contacts overlap by about 1e-6 r: 52 meso-structures all open within 0.08 % of
-  // axial strain. With none in contact the RVE carries no stress, so no lateral strain holds p0:
-  // the test stops there and keeps only the steps that held it.
+  // At 1 kPa the contacts overlap by about 1e-6 r: 52 meso-structures all open within about
+  // 0.1 % of axial strain (at 100 kPa they last to 7 %). With none in contact the RVE carries no
+  // stress, so no lateral strain holds p0: the test stops there and keeps only the steps that
+  // held it. Which step the last meso-structures fail at depends on the rounding of the build
+  // (0.079 % with FMA, 0.112 % without), so the bounds are those of the physics.
   ElementTestOptions options;
   options.kind = ElementTestKind::triaxial;
   options.p0 = 1e3;
@@ -254,20 +256,22 @@ TEST(DrainedTriaxial, StopsWhereTheRveCanNoLongerHoldTheLateralStress) {
   options.final_strain = 0.01;
   options.strain_step = 1e-5;
   const ElementResult r = run_element_test(options);
-  std::printf("%s\n", r.stopped.c_str());
+  std::printf("%s; peak q/p %.4f\n", r.stopped.c_str(), r.peak_q_over_p);
   ASSERT_FALSE(r.stopped.empty());
   EXPECT_NE(r.stopped.find("every meso-structure has opened"), std::string::npos);
   const ElementRecord& last = r.records.back();
-  EXPECT_GT(last.axial_strain, 5e-4);
-  EXPECT_LT(last.axial_strain, 1e-3);
+  EXPECT_GT(last.axial_strain, 2e-4);
+  EXPECT_LT(last.axial_strain, 3e-3);
   EXPECT_GT(last.active_fraction, 0.0);
   // What is kept still holds the lateral stress within p0, and nothing is many times p0.
   for (const ElementRecord& row : r.records) {
     ASSERT_LE(row.control_residual, options.p0) << "at axial strain " << row.axial_strain;
     ASSERT_LT(row.p, 5.0 * options.p0) << "at axial strain " << row.axial_strain;
   }
-  // The peak comes from those steps: q/p about 1.96 (3.8 % of the meso-structures active).
-  EXPECT_NEAR(r.peak_q_over_p, 1.96, 0.05);
+  // The peak comes from those steps: a frictional q/p near 2 (1.96 with FMA, 2.03 without),
+  // not the 3 of an axial stress alone.
+  EXPECT_GT(r.peak_q_over_p, 1.8);
+  EXPECT_LT(r.peak_q_over_p, 2.2);
   EXPECT_LT(r.axial_strain_at_peak, last.axial_strain);
   // At 100 kPa and 200 orientations the same test reaches its final strain.
   options.p0 = 1e5;
