@@ -35,7 +35,7 @@ struct SphParameters {
   // density has run away, not dilated: the run stops there. With the mass form a dilating
   // particle next to denser ones loses density without bound and the time step with it (a
   // tall column: 1 % of the reference and dt at a tenth within 0.05 s); flowing granular
-  // columns keep 20-30 %. 0 disables the check.
+  // columns keep 17-31 % (263-490 kg/m^3 at 1569). 0 disables the check.
   double density_floor = 0.02;
   double smoothing_length() const { return h_over_spacing * spacing; }
 };
