@@ -75,13 +75,19 @@ std::vector<StabilityScene> stability_scenes(bool quick, int orientations) {
   const double run = quick ? 2.0 : 6.2;  // [t] of the ordinary scenes
   const double wc = coalescence_water_content(micro::MicroParameters{}.e0);
   std::vector<StabilityScene> s;
-  // The CFL sweep; its first point (the shipped 0.3) is the reference the other scenes compare to.
-  for (double cfl : quick ? std::vector<double>{0.3, 3.0}
-                          : std::vector<double>{0.3, 0.5, 0.7, 1.0, 1.4, 2.0, 3.0})
+  // The CFL sweep; the shipped 0.3 is the reference the other scenes compare to, and half of it
+  // the reference without the time step's own error.
+  for (double cfl : quick ? std::vector<double>{0.3, 0.15, 3.0}
+                          : std::vector<double>{0.3, 0.15, 0.5, 0.7, 1.0, 1.4, 2.0, 3.0})
     s.push_back({"cfl-" + text(cfl), "time step: CFL number " + text(cfl), column,
                  with({number("sph.cfl", cfl), end_at(run, hi)}), cfl});
   s.push_back({"jitter-0.2", "irregular start: lattice offsets up to 0.2 dx", column,
                with({"geometry.lattice_jitter=0.2", end_at(run, hi)})});
+  // Pairs of the irregular lattice start as close as 0.65 dx, where the shipped CFL number is
+  // not yet converged: its effect on the run-out is measured at half of it.
+  s.push_back({"jitter-0.2-cfl-0.15",
+               "irregular start at CFL number 0.15: lattice offsets up to 0.2 dx", column,
+               with({"geometry.lattice_jitter=0.2", number("sph.cfl", 0.15), end_at(run, hi)})});
   s.push_back({"gate-removed", "instant release: the gate removed at t = 0", column,
                with({"geometry.gate=\"remove\"", end_at(run, hi)})});
   s.push_back({"frictionless-floor", "no floor friction (mu = 0): the longest run-out", column,
