@@ -51,6 +51,13 @@ class Material {
   // Fastest wave speed at the given state (m/s), for the CFL time step.
   virtual double wave_speed(double density) const = 0;
 
+  // Wave speed one particle's own state can carry, for the CFL condition: wave_speed(density)
+  // unless the material knows that particle's tangent is softer (an RVE with no contact).
+  virtual double time_step_wave_speed(std::size_t particle, double density) const {
+    (void)particle;
+    return wave_speed(density);
+  }
+
   // Whether the stress follows from the density alone (a fluid): no stress rate is integrated.
   virtual bool is_fluid() const { return false; }
 

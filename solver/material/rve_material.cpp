@@ -42,6 +42,13 @@ double RveMaterial::wave_speed(double density) const {
   return std::sqrt(model_.elastic_moduli().p_wave() / density);
 }
 
+double RveMaterial::time_step_wave_speed(std::size_t particle, double density) const {
+  const bool open = states_.size() > particle && states_[particle].active_fraction == 0.0;
+  if (open && parameters_.open_wave_speed == OpenRveWaveSpeed::at_reference_density)
+    return wave_speed(std::max(density, density_));
+  return wave_speed(density);
+}
+
 double RveMaterial::oedometric_lateral_ratio() const {
   const double k = model_.elastic_moduli().bulk, g = model_.elastic_moduli().shear;
   const double nu = (3.0 * k - 2.0 * g) / (2.0 * (3.0 * k + g));

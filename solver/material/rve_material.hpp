@@ -17,6 +17,17 @@
 
 namespace mesosph::material {
 
+// The CFL condition of a particle whose RVE carries no contact (every meso-structure labelled
+// no-contribution): its tangent is zero, and its contacts can only close again under about the
+// compression that opened them, that is near the density at which they opened.
+//   at_density:           sqrt(P / rho) at the particle's density, as for a closed RVE. A flow's
+//                         dilated spray (rho down to a few % of rho_0) then sets the time step.
+//   at_reference_density: sqrt(P / max(rho, rho_0)): the time step stays that of the dense
+//                         material, and a contact that closes in a dilated particle runs one step
+//                         past its own CFL limit before the next step's limit includes it.
+// The artificial viscosity (Eq. 6) keeps sqrt(P / rho) in both.
+enum class OpenRveWaveSpeed { at_density, at_reference_density };
+
 struct RveMaterialParameters {
   micro::MicroParameters micro;
   int orientations = 200;  // meso-structures per RVE (approximate: the quadrature rounds it)
@@ -25,6 +36,9 @@ struct RveMaterialParameters {
   // Deferral bound: the update is deferred while P_wave * max|accumulated strain| stays below
   // lazy_tolerance * max(|sigma|, 1 Pa). 0 switches the lazy update off.
   double lazy_tolerance = 1e-3;
+  // Wave speed an RVE with no contributing meso-structure gives the CFL condition (see
+  // OpenRveWaveSpeed).
+  OpenRveWaveSpeed open_wave_speed = OpenRveWaveSpeed::at_reference_density;
 };
 
 // Bulk density of the granular skeleton of the 3D-H parameters, kg/m^3: grains of unit weight
@@ -44,6 +58,7 @@ class RveMaterial final : public Material {
   // sqrt(P / rho) with P the constrained modulus of the fully active elastic RVE: the largest
   // tangent the linear contacts can give, so a safe bound for the CFL condition.
   double wave_speed(double density) const override;
+  double time_step_wave_speed(std::size_t particle, double density) const override;
   std::size_t particles_per_task() const override { return 4; }
   bool has_internal_frame() const override { return true; }
   std::vector<std::string> indicator_names() const override;

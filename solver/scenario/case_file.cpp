@@ -331,6 +331,10 @@ CaseConfig read(const toml::table& root, const std::string& file) {
     r.orientations = t.integer("orientations", 200, 12, 20000);
     r.seed = static_cast<std::uint64_t>(t.integer("seed", 1, 0, 1 << 30));
     r.lazy_tolerance = t.number("lazy_tolerance", 1e-3, 0.0, 1.0);
+    r.open_wave_speed = t.choice("open_wave_speed", "at_reference_density",
+                                 {"at_reference_density", "at_density"}) == "at_density"
+                            ? material::OpenRveWaveSpeed::at_density
+                            : material::OpenRveWaveSpeed::at_reference_density;
     p.kn_over_r = t.number("kn_over_r", p.kn_over_r, 0.0, 1e13, true);
     p.kt_over_kn = t.number("kt_over_kn", p.kt_over_kn, 0.0, 10.0);
     p.e0 = t.number("e0", p.e0, 0.3, micro::max_void_ratio(), true);

@@ -130,6 +130,7 @@ void Simulation<Dim>::gather_material_state() {
   sorted_.density.resize(n);
   sorted_.volume.resize(n);
   sorted_.sound_speed.resize(n);
+  sorted_.time_step_speed.resize(n);
   sorted_.stress.resize(n);
   const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static)
@@ -140,6 +141,7 @@ void Simulation<Dim>::gather_material_state() {
     sorted_.density[k] = p.density[i];
     sorted_.volume[k] = p.mass[i] / p.density[i];
     sorted_.sound_speed[k] = scene_.material->wave_speed(p.density[i]);
+    sorted_.time_step_speed[k] = scene_.material->time_step_wave_speed(i, p.density[i]);
     sorted_.stress[k] = p.stress[i].template topLeftCorner<Dim, Dim>();
   }
 }
@@ -347,7 +349,11 @@ void Simulation<Dim>::compute_accelerations() {
         wall_pairs.close_particle();
         const std::uint32_t i = order[k];
         p.acceleration[i] = acceleration + scene_.gravity;
-        max_signal = std::max(max_signal, c_i + vi.norm());
+        // The viscous part of Monaghan's (1992) signal speed, 0.6 alpha c, bounds it from below:
+        // where a particle's own tangent is softer than its viscosity's c (an open RVE), the
+        // viscous term can be the one that limits the step.
+        const double c_cfl = std::max(sorted_.time_step_speed[k], 0.6 * sph.viscosity_alpha * c_i);
+        max_signal = std::max(max_signal, c_cfl + vi.norm());
         max_acceleration = std::max(max_acceleration, p.acceleration[i].norm());
         // The wall's push swings with every elastic wave; Coulomb friction takes its mean over a
         // few wave crossings of the kernel (relaxation time 20 h / c).

@@ -99,7 +99,11 @@ class Simulation {
   struct SortedMaterial {
     std::vector<Vec<Dim>> velocity;
     std::vector<double> mass, density, volume, sound_speed;  // volume = m / rho
-    std::vector<Mat<Dim>> stress;                            // in-plane block
+    // The wave speed of the particle's CFL condition: sound_speed, or less where the material
+    // knows the particle's tangent is softer (Material::time_step_wave_speed). The viscosity of
+    // Eq. 6 keeps sound_speed.
+    std::vector<double> time_step_speed;
+    std::vector<Mat<Dim>> stress;  // in-plane block
   };
   // Extrapolated state of the active wall particles, in the wall cell list's order.
   struct SortedWall {
@@ -119,7 +123,7 @@ class Simulation {
   std::vector<material::Mat3> strain_increment_;
   std::vector<material::Mat3> material_frame_stress_;
   std::vector<Mat3> rotation_scratch_;
-  double max_signal_speed_ = 0.0;  // max c + |v|
+  double max_signal_speed_ = 0.0;  // max c + |v| (Monaghan's viscous term where it is larger)
   double max_acceleration_ = 0.0;
   double damping_ = 0.0;
   double time_ = 0.0;

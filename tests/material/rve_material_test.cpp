@@ -110,6 +110,40 @@ TEST(RveMaterial, LazyUpdateDefersSmallStrainsAndAppliesTheirSum) {
   EXPECT_EQ(lazy.deferred_updates(), static_cast<std::uint64_t>(deferred_before_update));
 }
 
+TEST(RveMaterial, AnRveWithNoContactGivesTheTimeStepTheReferenceWaveSpeed) {
+  // At 1 kPa the contacts overlap by about 1e-6 r: an isotropic extension of 1e-4 opens every
+  // meso-structure, and the RVE carries no stress and has no tangent.
+  for (const auto option : {OpenRveWaveSpeed::at_reference_density, OpenRveWaveSpeed::at_density}) {
+    RveMaterialParameters parameters = small_rve(0.0);
+    parameters.open_wave_speed = option;
+    RveMaterial m(parameters);
+    const double rho0 = m.reference_density();
+    m.initialise(std::vector<Mat3>(2, diagonal(-1000, -1000, -1000)));
+    // Closed: the elastic wave speed at the particle's density, whatever the option.
+    EXPECT_DOUBLE_EQ(m.time_step_wave_speed(0, 0.2 * rho0), m.wave_speed(0.2 * rho0));
+    std::vector<Mat3> increment = {diagonal(1e-4, 1e-4, 1e-4)};
+    std::vector<double> density = {rho0};
+    std::vector<Mat3> out(1);
+    m.update_stress({increment, density, 0}, out);
+    ASSERT_EQ(m.state(0).active_fraction, 0.0);
+    EXPECT_EQ(out[0].norm(), 0.0);
+    // A dilated open particle: the dense material's speed, sqrt(5) below sqrt(P / rho) at a
+    // fifth of rho_0; a compressed one keeps sqrt(P / rho).
+    const double open_dilated = m.time_step_wave_speed(0, 0.2 * rho0);
+    if (option == OpenRveWaveSpeed::at_reference_density)
+      EXPECT_DOUBLE_EQ(open_dilated, m.wave_speed(rho0));
+    else
+      EXPECT_DOUBLE_EQ(open_dilated, m.wave_speed(0.2 * rho0));
+    EXPECT_DOUBLE_EQ(m.time_step_wave_speed(0, 1.1 * rho0), m.wave_speed(1.1 * rho0));
+    EXPECT_DOUBLE_EQ(m.time_step_wave_speed(1, 0.2 * rho0), m.wave_speed(0.2 * rho0));
+    // Compressed back past its opening, it has contacts again and sqrt(P / rho) once more.
+    increment = {diagonal(-2e-4, -2e-4, -2e-4)};
+    m.update_stress({increment, density, 0}, out);
+    ASSERT_GT(m.state(0).active_fraction, 0.5);
+    EXPECT_DOUBLE_EQ(m.time_step_wave_speed(0, 0.2 * rho0), m.wave_speed(0.2 * rho0));
+  }
+}
+
 TEST(RveMaterial, NonFiniteStrainGivesNonFiniteStressForTheStabilityCheck) {
   RveMaterial m(small_rve(0.0));
   m.initialise(std::vector<Mat3>(1, diagonal(-1000, -1000, -1000)));

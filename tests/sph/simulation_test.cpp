@@ -99,6 +99,40 @@ TEST(Simulation, ResultsDoNotDependOnTheThreadCount) {
   EXPECT_LE(worst, 1e-15);
 }
 
+// Linear elasticity whose particles all say their tangent carries no wave (an RVE with every
+// contact open): the time step then follows the viscosity's share of the signal speed.
+class NoTangent final : public material::Material {
+ public:
+  explicit NoTangent(material::ElasticParameters p) : elastic_(p) {}
+  std::string name() const override { return "no_tangent"; }
+  double reference_density() const override { return elastic_.reference_density(); }
+  void update_stress(const material::StressUpdateInput& in, std::span<Mat3> stress) override {
+    elastic_.update_stress(in, stress);
+  }
+  double wave_speed(double density) const override { return elastic_.wave_speed(density); }
+  double time_step_wave_speed(std::size_t, double) const override { return 0.0; }
+
+ private:
+  material::LinearElastic elastic_;
+};
+
+TEST(Simulation, TimeStepTakesTheParticlesOwnWaveSpeedAndAtLeastTheViscousShare) {
+  // At rest, dt = cfl h / max c. A particle without tangent still has the viscosity of Eq. 6 at
+  // its sound speed: Monaghan's 0.6 alpha c then sets the step, 1 / (0.6 alpha) times longer.
+  Scene<2> elastic = free_block<2>(3);
+  for (auto& v : elastic.particles.velocity) v.setZero();
+  Scene<2> open = elastic;
+  open.material = std::make_shared<NoTangent>(material::ElasticParameters{2000.0, 1e6, 0.3});
+  Simulation<2> a(elastic), b(open);
+  const double dt_elastic = a.step(), dt_open = b.step();
+  double c_max = 0.0;
+  for (double rho : elastic.particles.density)
+    c_max = std::max(c_max, elastic.material->wave_speed(rho));
+  const double h = elastic.sph.smoothing_length();
+  EXPECT_NEAR(dt_elastic, elastic.sph.cfl * h / c_max, 1e-12 * dt_elastic);
+  EXPECT_NEAR(dt_open / dt_elastic, 1.0 / (0.6 * elastic.sph.viscosity_alpha), 1e-9);
+}
+
 TEST(Simulation, StopsWhereAParticlesDensityRunsAway) {
   // Below sph.density_floor (2 % of the reference by default) a particle's density has run away,
   // not dilated: the step that finds it stops the run, naming the particle and the way out.
