@@ -395,6 +395,10 @@ CaseConfig read(const toml::table& root, const std::string& file) {
     s.continuity = t.choice("continuity", "mass", {"mass", "volume"}) == "volume"
                        ? sph::ContinuityForm::volume
                        : sph::ContinuityForm::mass;
+    s.wall_density =
+        t.choice("wall_density", "material", {"material", "neighbours"}) == "neighbours"
+            ? sph::WallDensity::neighbours
+            : sph::WallDensity::material;
     t.reject_unknown_keys();
     const auto& g = c.geometry;
     // The column's smallest side; in 3D the slab's thickness counts too.

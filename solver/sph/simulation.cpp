@@ -175,7 +175,7 @@ void Simulation<Dim>::extrapolate_wall_state() {
       const Vec<Dim> xw = wall_positions[s];
       double sum_w = 0.0;
       Mat3 sum_stress = Mat3::Zero();
-      double sum_hydrostatic = 0.0;
+      double sum_hydrostatic = 0.0, sum_density = 0.0;
       Vec<Dim> sum_velocity = Vec<Dim>::Zero();
       material_cells_.for_each_sorted_within(xw, radius, [&](std::uint32_t j, const Vec<Dim>& xj) {
         const std::uint32_t i = material_cells_.order()[j];
@@ -184,6 +184,7 @@ void Simulation<Dim>::extrapolate_wall_state() {
         sum_w += wij;
         sum_velocity += wij * sorted_.velocity[j];
         sum_stress += wij * scene_.particles.stress[i];
+        sum_density += wij * sorted_.density[j];
         // Adami et al. 2012, Eq. 27 (static walls): the stress grows into the wall as rho g . r.
         sum_hydrostatic += wij * sorted_.density[j] * scene_.gravity.dot(xw - xj);
       });
@@ -210,7 +211,9 @@ void Simulation<Dim>::extrapolate_wall_state() {
       n3.template head<Dim>() = wall.normal;
       const Mat3 reflection = Mat3::Identity() - 2.0 * n3 * n3.transpose();
       w.stress[k] = no_slip ? extrapolated : Mat3(reflection * extrapolated * reflection);
-      w.density[k] = material.wall_density(w.stress[k]);
+      w.density[k] = material.is_fluid() || scene_.sph.wall_density == WallDensity::material
+                         ? material.wall_density(w.stress[k])
+                         : sum_density / sum_w;
       sw.velocity[s] = w.velocity[k];
       sw.density[s] = w.density[k];
       sw.mass[s] = w.density[k] * w.volume;

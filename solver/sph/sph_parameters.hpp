@@ -15,6 +15,17 @@ enum class StressRate { green_naghdi, jaumann };
 // momentum sum throws it out. The volume form takes the divergence the stress update sees.
 enum class ContinuityForm { mass, volume };
 
+// The density of a solid's dummy wall particles. Their momentum terms do not depend on it
+// (m_j / rho_j = V_wall), but the mass form of the continuity equation weighs each neighbour by
+// its mass m_j = rho_j V_wall.
+//   material:   the material's reference density (a fluid: its equation of state at the
+//               extrapolated pressure, Adami et al. 2012, in both choices). Next to a wall a
+//               dilated particle then has neighbours rho_0 / rho_i times denser than itself,
+//               and the mass form makes it lose density that much faster.
+//   neighbours: the Shepard mean of the material particles' densities within the support, as
+//               the dummy's stress and velocity are extrapolated.
+enum class WallDensity { material, neighbours };
+
 struct SphParameters {
   double spacing = 0.002;       // initial particle spacing dx, m
   double h_over_spacing = 1.3;  // smoothing length h / dx (support 2h)
@@ -26,6 +37,7 @@ struct SphParameters {
   double viscosity_epsilon = 0.1;  // the paper's 0.1 h singularity guard
   StressRate stress_rate = StressRate::green_naghdi;
   ContinuityForm continuity = ContinuityForm::mass;
+  WallDensity wall_density = WallDensity::material;
   // Two material particles closer than this fraction of dx have clumped (the tensile or the
   // pairing instability): checked at every output, reported once, and the run stops there when
   // stop_on_clumping is set. 0 disables the check.

@@ -24,6 +24,9 @@ TEST(CaseFile, ReadsAValidCase) {
   EXPECT_DOUBLE_EQ(c.floor.friction, 0.3);  // the paper's floor by default
   EXPECT_EQ(c.geometry.gate, GateMode::lift);
   EXPECT_DOUBLE_EQ(c.sph.cfl, 0.2);
+  EXPECT_EQ(c.sph.wall_density, sph::WallDensity::material);
+  EXPECT_EQ(parse_case(kValid, "valid.toml", {"sph.wall_density=\"neighbours\""}).sph.wall_density,
+            sph::WallDensity::neighbours);
 }
 
 // Non-ASCII text is refused outside comments only: after multi-line strings, after a '#' in a

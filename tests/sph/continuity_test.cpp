@@ -4,6 +4,8 @@
 // twice as fast, the volume form does not.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "solver/material/linear_elastic.hpp"
 #include "solver/sph/kernel.hpp"
 #include "solver/sph/simulation.hpp"
@@ -76,6 +78,77 @@ TEST(Continuity, BothFormsGiveTheDivergenceWhereTheDensityIsUniform) {
 TEST(Continuity, OnlyTheMassFormOverrunsTheDivergenceOfALessDenseParticle) {
   EXPECT_NEAR(rate_over_exact(ContinuityForm::mass, 0.5 * rho0), 2.0, 1e-9);  // rho_j / rho_i
   EXPECT_NEAR(rate_over_exact(ContinuityForm::volume, 0.5 * rho0), 1.0, 1e-9);
+}
+
+// A block at half the reference density on a frictionless floor of dummy particles, stretched
+// away from it (v = eps y): a particle of the first layer sees the dummies as neighbours.
+Scene<2> dilated_block_on_floor(ContinuityForm form, WallDensity wall_density) {
+  constexpr double rho = 0.5 * rho0;
+  Scene<2> scene;
+  scene.sph.spacing = dx;
+  scene.sph.continuity = form;
+  scene.sph.wall_density = wall_density;
+  scene.material =
+      std::make_shared<material::LinearElastic>(material::ElasticParameters{rho0, 1e6, 0.3});
+  auto& p = scene.particles;
+  p.resize(static_cast<std::size_t>(n * n));
+  for (int b = 0; b < n; ++b)
+    for (int a = 0; a < n; ++a) {
+      const auto k = static_cast<std::size_t>(b * n + a);
+      const Vec<2> x((a - n / 2) * dx, (b + 0.5) * dx);
+      p.position[k] = p.initial_position[k] = x;
+      p.velocity[k] = Vec<2>(0.0, eps * x.y());
+      p.stress[k].setZero();
+      p.density[k] = rho;
+      p.mass[k] = rho * dx * dx;
+      p.id[k] = static_cast<std::int64_t>(k);
+    }
+  Wall<2> floor;
+  floor.name = "floor";
+  floor.normal = Vec<2>(0.0, 1.0);
+  scene.walls.push_back(floor);
+  auto& w = scene.wall_particles;
+  w.volume = dx * dx;
+  for (int b = 0; b < 3; ++b)
+    for (int a = -3; a < n + 3; ++a) {
+      w.position.push_back(Vec<2>((a - n / 2) * dx, -(b + 0.5) * dx));
+      w.wall.push_back(0);
+    }
+  scene.domain_min = Vec<2>::Constant(-10.0);
+  scene.domain_max = Vec<2>::Constant(10.0);
+  return scene;
+}
+
+TEST(Continuity, DummiesAtTheNeighboursDensityKeepTheMassFormOnTheDivergence) {
+  // Uniform density, consistent masses: away from walls both forms agree exactly. Next to the
+  // floor the mass form weighs each dummy by its mass rho_w V_wall: at the reference density the
+  // dummies are twice as dense as the dilated block and its first layer loses density faster
+  // than the divergence says; at the neighbours' density the two forms agree there too.
+  constexpr std::size_t first_layer = n / 2;  // x = 0, y = dx / 2
+  const auto after_a_step = [](ContinuityForm form, WallDensity wall_density) {
+    Simulation<2> sim(dilated_block_on_floor(form, wall_density));
+    sim.step();
+    return sim;
+  };
+  const auto volume = after_a_step(ContinuityForm::volume, WallDensity::material);
+  const auto mass_neighbours = after_a_step(ContinuityForm::mass, WallDensity::neighbours);
+  const auto mass_material = after_a_step(ContinuityForm::mass, WallDensity::material);
+  const double exact = volume.scene().particles.density_rate[first_layer];
+  ASSERT_LT(exact, 0.0);  // stretched away from the floor, it dilates
+  EXPECT_NEAR(mass_neighbours.scene().particles.density_rate[first_layer], exact,
+              1e-9 * std::abs(exact));
+  EXPECT_LT(mass_material.scene().particles.density_rate[first_layer], 1.2 * exact);
+  // The wetted dummies carry the Shepard mean of the block's density, or the reference density.
+  const auto& wn = mass_neighbours.scene().wall_particles;
+  const auto& wm = mass_material.scene().wall_particles;
+  int wetted = 0;
+  for (std::size_t k = 0; k < wn.size(); ++k) {
+    if (!wn.wetted[k]) continue;
+    ++wetted;
+    EXPECT_NEAR(wn.density[k], 0.5 * rho0, 1e-9 * rho0) << k;
+    EXPECT_DOUBLE_EQ(wm.density[k], rho0) << k;
+  }
+  EXPECT_GT(wetted, n);
 }
 
 }  // namespace
