@@ -17,7 +17,11 @@ constexpr double dx = 0.01, rho0 = 2000.0, eps = 0.5;  // 1/s
 constexpr int n = 15;                                  // particles per side
 constexpr std::size_t centre = (n / 2) * n + n / 2;
 
-Scene<2> expanding_block(ContinuityForm form, double centre_density) {
+// An n x n lattice of elastic particles at `density` (their masses consistent with it), the
+// first at `corner`, moving with `velocity(x)`; no stress yet.
+template <class Velocity>
+Scene<2> elastic_block(ContinuityForm form, double density, const Vec<2>& corner,
+                       Velocity velocity) {
   Scene<2> scene;
   scene.sph.spacing = dx;
   scene.sph.continuity = form;
@@ -28,17 +32,24 @@ Scene<2> expanding_block(ContinuityForm form, double centre_density) {
   for (int b = 0; b < n; ++b)
     for (int a = 0; a < n; ++a) {
       const auto k = static_cast<std::size_t>(b * n + a);
-      const Vec<2> x((a - n / 2) * dx, (b - n / 2) * dx);
+      const Vec<2> x = corner + Vec<2>(a * dx, b * dx);
       p.position[k] = p.initial_position[k] = x;
-      p.velocity[k] = eps * x;  // separating pairs: no artificial viscosity, no stress yet
+      p.velocity[k] = velocity(x);
       p.stress[k].setZero();
-      p.density[k] = rho0;
-      p.mass[k] = rho0 * dx * dx;
+      p.density[k] = density;
+      p.mass[k] = density * dx * dx;
       p.id[k] = static_cast<std::int64_t>(k);
     }
-  p.density[centre] = centre_density;
   scene.domain_min = Vec<2>::Constant(-10.0);
   scene.domain_max = Vec<2>::Constant(10.0);
+  return scene;
+}
+
+// Separating pairs: no artificial viscosity.
+Scene<2> expanding_block(ContinuityForm form, double centre_density) {
+  Scene<2> scene = elastic_block(form, rho0, Vec<2>::Constant(-(n / 2) * dx),
+                                 [](const Vec<2>& x) { return Vec<2>(eps * x); });
+  scene.particles.density[centre] = centre_density;
   return scene;
 }
 
@@ -83,26 +94,9 @@ TEST(Continuity, OnlyTheMassFormOverrunsTheDivergenceOfALessDenseParticle) {
 // A block at half the reference density on a frictionless floor of dummy particles, stretched
 // away from it (v = eps y): a particle of the first layer sees the dummies as neighbours.
 Scene<2> dilated_block_on_floor(ContinuityForm form, WallDensity wall_density) {
-  constexpr double rho = 0.5 * rho0;
-  Scene<2> scene;
-  scene.sph.spacing = dx;
-  scene.sph.continuity = form;
+  Scene<2> scene = elastic_block(form, 0.5 * rho0, Vec<2>(-(n / 2) * dx, 0.5 * dx),
+                                 [](const Vec<2>& x) { return Vec<2>(0.0, eps * x.y()); });
   scene.sph.wall_density = wall_density;
-  scene.material =
-      std::make_shared<material::LinearElastic>(material::ElasticParameters{rho0, 1e6, 0.3});
-  auto& p = scene.particles;
-  p.resize(static_cast<std::size_t>(n * n));
-  for (int b = 0; b < n; ++b)
-    for (int a = 0; a < n; ++a) {
-      const auto k = static_cast<std::size_t>(b * n + a);
-      const Vec<2> x((a - n / 2) * dx, (b + 0.5) * dx);
-      p.position[k] = p.initial_position[k] = x;
-      p.velocity[k] = Vec<2>(0.0, eps * x.y());
-      p.stress[k].setZero();
-      p.density[k] = rho;
-      p.mass[k] = rho * dx * dx;
-      p.id[k] = static_cast<std::int64_t>(k);
-    }
   Wall<2> floor;
   floor.name = "floor";
   floor.normal = Vec<2>(0.0, 1.0);
@@ -114,8 +108,6 @@ Scene<2> dilated_block_on_floor(ContinuityForm form, WallDensity wall_density) {
       w.position.push_back(Vec<2>((a - n / 2) * dx, -(b + 0.5) * dx));
       w.wall.push_back(0);
     }
-  scene.domain_min = Vec<2>::Constant(-10.0);
-  scene.domain_max = Vec<2>::Constant(10.0);
   return scene;
 }
 
