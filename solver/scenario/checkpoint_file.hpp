@@ -23,7 +23,8 @@
 
 namespace mesosph::scenario {
 
-inline constexpr std::uint32_t checkpoint_format_version = 1;
+// 2: the particles' material frame holds R of F under Green-Naghdi as well (identity in version 1).
+inline constexpr std::uint32_t checkpoint_format_version = 2;
 
 struct CheckpointHeader {
   std::uint32_t version = checkpoint_format_version;

@@ -84,7 +84,7 @@ std::string encode_simulation(const sph::Simulation<Dim>& sim) {
   w.matrices(p.stress);
   w.matrices(p.velocity_gradient);
   w.matrices(p.deformation_gradient);
-  w.matrices(p.jaumann_frame);
+  w.matrices(p.material_frame);
   w.numbers(p.wall_normal_acceleration);
   w.numbers(p.id);
   w.numbers(p.material_id);
@@ -138,7 +138,7 @@ void restore_simulation(sph::Simulation<Dim>& sim, std::string_view bytes,
   read_same_size(r, p.stress, n, "stress");
   read_same_size(r, p.velocity_gradient, n, "velocity_gradient");
   read_same_size(r, p.deformation_gradient, n, "deformation_gradient");
-  read_same_size(r, p.jaumann_frame, n, "jaumann_frame");
+  read_same_size(r, p.material_frame, n, "material_frame");
   read_same_size(r, p.wall_normal_acceleration, n, "wall_normal_acceleration");
   read_same_size(r, p.id, n, "id");
   read_same_size(r, p.material_id, n, "material_id");

@@ -23,8 +23,9 @@ struct ParticleSet {
   // Spatial velocity gradient L = grad v, and the deformation gradient F (dF/dt = L F).
   std::vector<Mat<Dim>> velocity_gradient;
   std::vector<Mat<Dim>> deformation_gradient;
-  // Frame of the material under the Jaumann rate: the spin integrated over the particle's history.
-  std::vector<Mat3> jaumann_frame;
+  // Frame the material lives in: R of F under Green-Naghdi (kept so that each step decomposes only
+  // the mid-step and the new F), the spin integrated over the particle's history under Jaumann.
+  std::vector<Mat3> material_frame;
   // Push of Coulomb walls on the particle, per unit mass, averaged over a few wave periods.
   std::vector<double> wall_normal_acceleration;
   std::vector<std::int64_t> id;
@@ -43,7 +44,7 @@ struct ParticleSet {
     stress.resize(n, Mat3::Zero());
     velocity_gradient.resize(n, Mat<Dim>::Zero());
     deformation_gradient.resize(n, Mat<Dim>::Identity());
-    jaumann_frame.resize(n, Mat3::Identity());
+    material_frame.resize(n, Mat3::Identity());
     wall_normal_acceleration.resize(n, 0.0);
     id.resize(n, 0);
     material_id.resize(n, 0);

@@ -500,7 +500,7 @@ void Simulation<Dim>::update_stress(double dt) {
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const ObjectiveStep s =
-        begin_objective_step<Dim>(p.stress[i], p.deformation_gradient[i], p.jaumann_frame[i],
+        begin_objective_step<Dim>(p.stress[i], p.deformation_gradient[i], p.material_frame[i],
                                   p.velocity_gradient[i], dt, green_naghdi, track_frame);
     material_frame_stress_[i] = s.frame_stress;
     strain_increment_[i] = s.strain_increment;

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "solver/material/linear_elastic.hpp"
 
@@ -18,10 +19,10 @@ Mat3 integrate(const Mat<2>& velocity_gradient, double duration, int steps, bool
                bool track_frame = false) {
   Mat3 stress = initial;
   Mat<2> f = Mat<2>::Identity();
-  Mat3 jaumann_frame = Mat3::Identity();
+  Mat3 material_frame = Mat3::Identity();
   const double dt = duration / steps;
   for (int s = 0; s < steps; ++s) {
-    const ObjectiveStep step = begin_objective_step<2>(stress, f, jaumann_frame, velocity_gradient,
+    const ObjectiveStep step = begin_objective_step<2>(stress, f, material_frame, velocity_gradient,
                                                        dt, green_naghdi, track_frame);
     const Mat3 frame =
         step.frame_stress + material::hooke_increment(elastic, step.strain_increment);
@@ -111,6 +112,43 @@ TEST(ObjectiveRate, PolarRotationRecoversR) {
   Mat<3> u3;
   u3 << 1.2, 0.1, 0.0, 0.1, 0.9, 0.05, 0.0, 0.05, 1.1;
   EXPECT_NEAR((polar_rotation<3>(Mat<3>(r3 * u3)) - r3).norm(), 0.0, 1e-10);
+}
+
+TEST(ObjectiveRate, NewtonPolarRotationEqualsTheSvdsForAnyStretch) {
+  // F = R U with U = Q diag(s) Q^T: stretches from a flow's 1e-6 to a spray's 1e3, and the
+  // rotation the SVD finds, to rounding.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const auto rotation = [&] {
+    return Mat3(Eigen::AngleAxisd(3.0 * unit(random),
+                                  Vec<3>(unit(random), unit(random), unit(random)).normalized())
+                    .toRotationMatrix());
+  };
+  for (double spread : {1e-6, 1e-2, 0.5, 3.0, 30.0, 1e3}) {
+    for (int sample = 0; sample < 50; ++sample) {
+      const Mat3 r = rotation(), q = rotation();
+      Vec<3> s;
+      for (int d = 0; d < 3; ++d) s[d] = std::exp(std::log1p(spread) * unit(random));
+      const Mat3 f = r * q * s.asDiagonal() * q.transpose();
+      Mat3 newton = Mat3::Zero();
+      ASSERT_TRUE(polar_rotation_newton(f, newton)) << "spread " << spread;
+      EXPECT_LT((newton - r).norm(), 1e-14 * (1.0 + spread)) << "spread " << spread;
+      EXPECT_LT((newton - polar_rotation_svd(f)).norm(), 3e-14 * (1.0 + spread));
+      EXPECT_LT((newton.transpose() * newton - Mat3::Identity()).norm(), 1e-14);
+    }
+  }
+}
+
+TEST(ObjectiveRate, PolarRotationOfAReflectionFallsBackToTheSvd) {
+  // det F < 0 has no polar rotation: Newton refuses it and the SVD's nearest rotation is used.
+  Mat3 f = Mat3::Identity();
+  f(2, 2) = -0.5;
+  Mat3 r = Mat3::Zero();
+  EXPECT_FALSE(polar_rotation_newton(f, r));
+  EXPECT_EQ(r, Mat3::Zero());
+  const Mat3 rotation = polar_rotation<3>(Mat<3>(f));
+  EXPECT_NEAR(rotation.determinant(), 1.0, 1e-14);
+  EXPECT_LT((rotation - polar_rotation_svd(f)).norm(), 1e-15);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <string>
 
 #include "solver/scenario/binary_stream.hpp"
 #include "solver/scenario/checkpoint_directory.hpp"
@@ -107,9 +108,10 @@ TEST(CheckpointFile, RefusesWrongMagicVersionAndDamage) {
 
   other = bytes;
   other[8] = static_cast<char>(checkpoint_format_version + 1);  // the version follows the magic
-  EXPECT_NE(message_of(other).find("format version 2, this mesosph reads version 1"),
-            std::string::npos)
-      << message_of(other);
+  const std::string expected = "format version " + std::to_string(checkpoint_format_version + 1) +
+                               ", this mesosph reads version " +
+                               std::to_string(checkpoint_format_version);
+  EXPECT_NE(message_of(other).find(expected), std::string::npos) << message_of(other);
 
   other = bytes;
   other[other.size() / 2] ^= 0x10;

@@ -57,7 +57,7 @@ void expect_same_particles(const sph::ParticleSet<Dim>& a, const sph::ParticleSe
   EXPECT_TRUE(same_bits(a.density, b.density));
   EXPECT_TRUE(same_bits(a.stress, b.stress));
   EXPECT_TRUE(same_bits(a.deformation_gradient, b.deformation_gradient));
-  EXPECT_TRUE(same_bits(a.jaumann_frame, b.jaumann_frame));
+  EXPECT_TRUE(same_bits(a.material_frame, b.material_frame));
   EXPECT_TRUE(same_bits(a.wall_normal_acceleration, b.wall_normal_acceleration));
 }
 
@@ -215,7 +215,7 @@ TEST(CheckpointResume, JaumannFrameAndARemovedGateComeBack) {
   expect_same_end(whole, second);
   // The frames did turn: otherwise the test would not see a missing frame.
   double largest = 0.0;
-  for (const auto& q : whole.particles.jaumann_frame)
+  for (const auto& q : whole.particles.material_frame)
     largest = std::max(largest, (q - sph::Mat3::Identity()).cwiseAbs().maxCoeff());
   EXPECT_GT(largest, 1e-6);
   fs::remove_all(base);
