@@ -118,6 +118,61 @@ void Simulation<Dim>::build_neighbour_lists() {
     wall_cells_.build(active_wall_positions_, cell);
     walls_changed_ = false;
   }
+  find_wall_neighbours();
+}
+
+template <int Dim>
+void Simulation<Dim>::find_wall_neighbours() {
+  const auto positions = material_cells_.sorted_positions();
+  const double radius = kernel_.support_radius();
+  const std::size_t n = positions.size();
+  const std::size_t m = wall_cells_.order().size();
+  material_wall_candidates_.resize(n);
+  const std::ptrdiff_t blocks =
+      static_cast<std::ptrdiff_t>(material_wall_candidates_.block_count());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::ptrdiff_t b = 0; b < blocks; ++b) {
+    PairList::Block& pairs = material_wall_candidates_.block(b);
+    pairs.clear();
+    const std::size_t begin = b * PairList::kBlockSize;
+    const std::size_t end = std::min(begin + PairList::kBlockSize, n);
+    for (std::size_t k = begin; k < end; ++k) {
+      const Vec<Dim> xi = positions[k];
+      wall_cells_.for_each_sorted_within(xi, radius, [&](std::uint32_t s, const Vec<Dim>& xw) {
+        pairs.add(s, (xi - xw).squaredNorm());
+      });
+      pairs.close_particle();
+    }
+  }
+  // Transposed by a counting sort over the wall particles; filling in ascending material order
+  // keeps each wall's sums in the order of a scan from its side.
+  auto& wn = wall_neighbours_;
+  wn.begin.assign(m + 1, 0);
+  for (std::ptrdiff_t b = 0; b < blocks; ++b) {
+    const PairList::Block& pairs = material_wall_candidates_.block(b);
+    const std::size_t begin = b * PairList::kBlockSize;
+    const std::size_t end = std::min(begin + PairList::kBlockSize, n);
+    for (std::size_t k = begin; k < end; ++k)
+      pairs.for_each(k - begin, [&](std::uint32_t s, double) { ++wn.begin[s + 1]; });
+  }
+  for (std::size_t s = 0; s < m; ++s) wn.begin[s + 1] += wn.begin[s];
+  wn.material.resize(wn.begin[m]);
+  wn.value.resize(wn.begin[m]);
+  wn.fill.assign(wn.begin.begin(), wn.begin.end() - 1);
+  for (std::ptrdiff_t b = 0; b < blocks; ++b) {
+    const PairList::Block& pairs = material_wall_candidates_.block(b);
+    const std::size_t begin = b * PairList::kBlockSize;
+    const std::size_t end = std::min(begin + PairList::kBlockSize, n);
+    for (std::size_t k = begin; k < end; ++k)
+      pairs.for_each(k - begin, [&](std::uint32_t s, double r2) {
+        const std::uint32_t q = wn.fill[s]++;
+        wn.material[q] = static_cast<std::uint32_t>(k);
+        wn.value[q] = r2;
+      });
+  }
+  const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(wn.value.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t q = 0; q < count; ++q) wn.value[q] = kernel_.value(std::sqrt(wn.value[q]));
 }
 
 template <int Dim>
@@ -149,10 +204,10 @@ void Simulation<Dim>::gather_material_state() {
 template <int Dim>
 void Simulation<Dim>::extrapolate_wall_state() {
   auto& w = scene_.wall_particles;
-  const double radius = kernel_.support_radius();
   const auto& material = *scene_.material;
   const auto wall_order = wall_cells_.order();
   const auto wall_positions = wall_cells_.sorted_positions();
+  const auto positions = material_cells_.sorted_positions();
   const std::size_t m = wall_order.size();
   auto& sw = sorted_wall_;
   sw.velocity.resize(m);
@@ -162,94 +217,84 @@ void Simulation<Dim>::extrapolate_wall_state() {
   sw.kernel_sum.resize(m);
   sw.stress.resize(m);
   sw.wetted.resize(m);
-  wall_material_pairs_.resize(m);
-  const std::ptrdiff_t blocks = static_cast<std::ptrdiff_t>(wall_material_pairs_.block_count());
-#pragma omp parallel for schedule(dynamic, 1)
-  for (std::ptrdiff_t b = 0; b < blocks; ++b) {
-    PairList::Block& pairs = wall_material_pairs_.block(b);
-    pairs.clear();
-    const std::size_t begin = b * PairList::kBlockSize;
-    const std::size_t end = std::min(begin + PairList::kBlockSize, m);
-    for (std::size_t s = begin; s < end; ++s) {
-      const std::uint32_t k = active_wall_index_[wall_order[s]];
-      const Vec<Dim> xw = wall_positions[s];
-      double sum_w = 0.0;
-      Mat3 sum_stress = Mat3::Zero();
-      double sum_hydrostatic = 0.0, sum_density = 0.0;
-      Vec<Dim> sum_velocity = Vec<Dim>::Zero();
-      material_cells_.for_each_sorted_within(xw, radius, [&](std::uint32_t j, const Vec<Dim>& xj) {
-        const std::uint32_t i = material_cells_.order()[j];
-        const double wij = kernel_.value((xw - xj).norm());
-        pairs.add(j, wij);
-        sum_w += wij;
-        sum_velocity += wij * sorted_.velocity[j];
-        sum_stress += wij * scene_.particles.stress[i];
-        sum_density += wij * sorted_.density[j];
-        // Adami et al. 2012, Eq. 27 (static walls): the stress grows into the wall as rho g . r.
-        sum_hydrostatic += wij * sorted_.density[j] * scene_.gravity.dot(xw - xj);
-      });
-      pairs.close_particle();
-      sw.kernel_sum[s] = sum_w;
-      if (sum_w <= 0.0) {
-        w.wetted[k] = sw.wetted[s] = 0;
-        continue;
-      }
-      const Wall<Dim>& wall = scene_.walls[w.wall[k]];
-      w.wetted[k] = sw.wetted[s] = 1;
-      const Vec<Dim> v = sum_velocity / sum_w;
-      const bool no_slip = wall.friction == WallFriction::no_slip;
-      // Free slip mirrors the normal velocity relative to the wall and keeps the tangential one;
-      // no slip reverses both.
-      w.velocity[k] = no_slip
-                          ? Vec<Dim>(2.0 * wall.velocity - v)
-                          : Vec<Dim>(v - 2.0 * (v - wall.velocity).dot(wall.normal) * wall.normal);
-      const double correction = sum_hydrostatic / sum_w;
-      const Mat3 extrapolated = sum_stress / sum_w - correction * Mat3::Identity();
-      // Free slip mirrors the stress across the wall plane: the shear traction on the wall
-      // vanishes.
-      Vec<3> n3 = Vec<3>::Zero();
-      n3.template head<Dim>() = wall.normal;
-      const Mat3 reflection = Mat3::Identity() - 2.0 * n3 * n3.transpose();
-      w.stress[k] = no_slip ? extrapolated : Mat3(reflection * extrapolated * reflection);
-      w.density[k] = material.is_fluid() || scene_.sph.wall_density == WallDensity::material
-                         ? material.wall_density(w.stress[k])
-                         : sum_density / sum_w;
-      sw.velocity[s] = w.velocity[k];
-      sw.density[s] = w.density[k];
-      sw.mass[s] = w.density[k] * w.volume;
-      sw.volume[s] = sw.mass[s] / w.density[k];
-      sw.stress[s] = w.stress[k].template topLeftCorner<Dim, Dim>();
+  const auto& wn = wall_neighbours_;
+  const std::ptrdiff_t walls = static_cast<std::ptrdiff_t>(m);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::ptrdiff_t ws = 0; ws < walls; ++ws) {
+    const std::size_t s = static_cast<std::size_t>(ws);
+    const std::uint32_t k = active_wall_index_[wall_order[s]];
+    const Vec<Dim> xw = wall_positions[s];
+    double sum_w = 0.0;
+    Mat3 sum_stress = Mat3::Zero();
+    double sum_hydrostatic = 0.0, sum_density = 0.0;
+    Vec<Dim> sum_velocity = Vec<Dim>::Zero();
+    for (std::uint32_t q = wn.begin[s]; q < wn.begin[s + 1]; ++q) {
+      const std::uint32_t j = wn.material[q];
+      const std::uint32_t i = material_cells_.order()[j];
+      const double wij = wn.value[q];
+      sum_w += wij;
+      sum_velocity += wij * sorted_.velocity[j];
+      sum_stress += wij * scene_.particles.stress[i];
+      sum_density += wij * sorted_.density[j];
+      // Adami et al. 2012, Eq. 27 (static walls): the stress grows into the wall as rho g . r.
+      sum_hydrostatic += wij * sorted_.density[j] * scene_.gravity.dot(xw - positions[j]);
     }
+    sw.kernel_sum[s] = sum_w;
+    if (sum_w <= 0.0) {
+      w.wetted[k] = sw.wetted[s] = 0;
+      continue;
+    }
+    const Wall<Dim>& wall = scene_.walls[w.wall[k]];
+    w.wetted[k] = sw.wetted[s] = 1;
+    const Vec<Dim> v = sum_velocity / sum_w;
+    const bool no_slip = wall.friction == WallFriction::no_slip;
+    // Free slip mirrors the normal velocity relative to the wall and keeps the tangential one;
+    // no slip reverses both.
+    w.velocity[k] = no_slip
+                        ? Vec<Dim>(2.0 * wall.velocity - v)
+                        : Vec<Dim>(v - 2.0 * (v - wall.velocity).dot(wall.normal) * wall.normal);
+    const double correction = sum_hydrostatic / sum_w;
+    const Mat3 extrapolated = sum_stress / sum_w - correction * Mat3::Identity();
+    // Free slip mirrors the stress across the wall plane: the shear traction on the wall
+    // vanishes.
+    Vec<3> n3 = Vec<3>::Zero();
+    n3.template head<Dim>() = wall.normal;
+    const Mat3 reflection = Mat3::Identity() - 2.0 * n3 * n3.transpose();
+    w.stress[k] = no_slip ? extrapolated : Mat3(reflection * extrapolated * reflection);
+    w.density[k] = material.is_fluid() || scene_.sph.wall_density == WallDensity::material
+                       ? material.wall_density(w.stress[k])
+                       : sum_density / sum_w;
+    sw.velocity[s] = w.velocity[k];
+    sw.density[s] = w.density[k];
+    sw.mass[s] = w.density[k] * w.volume;
+    sw.volume[s] = sw.mass[s] / w.density[k];
+    sw.stress[s] = w.stress[k].template topLeftCorner<Dim, Dim>();
   }
 }
 
 template <int Dim>
 void Simulation<Dim>::extrapolate_wall_velocity() {
-  // The kicked velocities, extrapolated with the kernel values extrapolate_wall_state found.
+  // The kicked velocities, extrapolated with the kernel values of the wall's pairs.
   auto& w = scene_.wall_particles;
   const auto wall_order = wall_cells_.order();
   const std::size_t m = wall_order.size();
   auto& sw = sorted_wall_;
-  const std::ptrdiff_t blocks = static_cast<std::ptrdiff_t>(wall_material_pairs_.block_count());
-#pragma omp parallel for schedule(dynamic, 1)
-  for (std::ptrdiff_t b = 0; b < blocks; ++b) {
-    const PairList::Block& pairs = wall_material_pairs_.block(b);
-    const std::size_t begin = b * PairList::kBlockSize;
-    const std::size_t end = std::min(begin + PairList::kBlockSize, m);
-    for (std::size_t s = begin; s < end; ++s) {
-      if (!sw.wetted[s]) continue;
-      const std::uint32_t k = active_wall_index_[wall_order[s]];
-      Vec<Dim> sum_velocity = Vec<Dim>::Zero();
-      pairs.for_each(s - begin, [&](std::uint32_t j, double wij) {
-        sum_velocity += wij * sorted_.velocity[j];
-      });
-      const Wall<Dim>& wall = scene_.walls[w.wall[k]];
-      const Vec<Dim> v = sum_velocity / sw.kernel_sum[s];
-      w.velocity[k] = wall.friction == WallFriction::no_slip
-                          ? Vec<Dim>(2.0 * wall.velocity - v)
-                          : Vec<Dim>(v - 2.0 * (v - wall.velocity).dot(wall.normal) * wall.normal);
-      sw.velocity[s] = w.velocity[k];
-    }
+  const auto& wn = wall_neighbours_;
+  const std::ptrdiff_t walls = static_cast<std::ptrdiff_t>(m);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::ptrdiff_t ws = 0; ws < walls; ++ws) {
+    const std::size_t s = static_cast<std::size_t>(ws);
+    if (!sw.wetted[s]) continue;
+    const std::uint32_t k = active_wall_index_[wall_order[s]];
+    Vec<Dim> sum_velocity = Vec<Dim>::Zero();
+    for (std::uint32_t q = wn.begin[s]; q < wn.begin[s + 1]; ++q)
+      sum_velocity += wn.value[q] * sorted_.velocity[wn.material[q]];
+    const Wall<Dim>& wall = scene_.walls[w.wall[k]];
+    const Vec<Dim> v = sum_velocity / sw.kernel_sum[s];
+    w.velocity[k] = wall.friction == WallFriction::no_slip
+                        ? Vec<Dim>(2.0 * wall.velocity - v)
+                        : Vec<Dim>(v - 2.0 * (v - wall.velocity).dot(wall.normal) * wall.normal);
+    sw.velocity[s] = w.velocity[k];
   }
 }
 
@@ -266,6 +311,7 @@ void Simulation<Dim>::compute_accelerations() {
   const auto order = material_cells_.order();
   const auto positions = material_cells_.sorted_positions();
   const auto wall_order = wall_cells_.order();
+  const auto wall_positions = wall_cells_.sorted_positions();
   const auto& sw = sorted_wall_;
   const std::size_t n = p.size();
   material_pairs_.resize(n);
@@ -337,10 +383,9 @@ void Simulation<Dim>::compute_accelerations() {
         }
         pairs.close_particle();
         double coulomb_push = 0.0;
-        wall_cells_.for_each_sorted_within(xi, radius, [&](std::uint32_t s, const Vec<Dim>& xj) {
+        material_wall_candidates_.block(b).for_each(k - begin, [&](std::uint32_t s, double r2) {
           if (!sw.wetted[s]) return;
-          const Vec<Dim> x_ij = xi - xj;
-          const double r2 = x_ij.squaredNorm();
+          const Vec<Dim> x_ij = xi - wall_positions[s];
           const double dw = kernel_.derivative_over_r(std::sqrt(r2));
           wall_pairs.add(s, dw);
           const Vec<Dim> f =

@@ -73,6 +73,7 @@ class Simulation {
 
  private:
   void build_neighbour_lists();
+  void find_wall_neighbours();
   void gather_material_state();
   void extrapolate_wall_state();
   void extrapolate_wall_velocity();
@@ -116,9 +117,20 @@ class Simulation {
   SortedWall sorted_wall_;
   // Positions do not change between the momentum and the continuity pass: the pairs (and W'/r)
   // the first finds serve the second, and the wall's kernel values serve its second extrapolation.
-  PairList material_pairs_;       // material-material, weight W'(r)/r
-  PairList wall_pairs_;           // material-wall, weight W'(r)/r
-  PairList wall_material_pairs_;  // wall-material, weight W(r)
+  PairList material_pairs_;  // material-material, weight W'(r)/r
+  PairList wall_pairs_;      // material-wall, weight W'(r)/r
+  // The material-wall pairs are found once per step, from the material's side (a scan from each
+  // of the far more numerous dummies mostly finds nothing): by material particle with weight
+  // r^2, and the same pairs by wall particle, material in ascending sorted order (the order a
+  // scan from the wall's side visits them) with weight W(r), for the extrapolations.
+  PairList material_wall_candidates_;
+  struct WallNeighbours {
+    std::vector<std::uint32_t> begin;     // wall particle s: pairs [begin[s], begin[s + 1])
+    std::vector<std::uint32_t> material;  // sorted material index
+    std::vector<double> value;            // W(r)
+    std::vector<std::uint32_t> fill;      // scratch
+  };
+  WallNeighbours wall_neighbours_;
   // Per-step scratch.
   std::vector<material::Mat3> strain_increment_;
   std::vector<material::Mat3> material_frame_stress_;
