@@ -28,6 +28,7 @@
 #include "solver/scenario/meso_probes.hpp"
 #include "solver/scenario/scene_description.hpp"
 #include "solver/scenario/series_writer.hpp"
+#include "solver/scenario/spreading_stages.hpp"
 
 #ifdef MESOSPH_HAVE_VIZ
 #include "viz/meso_plots.hpp"
@@ -121,8 +122,9 @@ int render_after_run(const std::filesystem::path& out, bool video, int run_code)
 
 // `r` carries the wall time and speed of all runs of the case (a resumed one adds its earlier
 // sessions').
+// `stages`: the spreading stages of a collapse (null for the other kinds of case).
 std::string summary_json(const scenario::CaseConfig& c, const scenario::RunResult& r, int threads,
-                         const RveCounts& rve) {
+                         const RveCounts& rve, const scenario::SpreadingStages* stages) {
   scenario::JsonObject timings;
   timings.add("neighbour_search_s", r.timings.neighbour_search)
       .add("interactions_s", r.timings.interactions)
@@ -150,8 +152,20 @@ std::string summary_json(const scenario::CaseConfig& c, const scenario::RunResul
       .add("L_norm", m.L_norm)
       .add("H_norm", m.H_norm)
       .add("time_to_rest_s", r.time_to_rest)
-      .add("failure_surface_angle_deg", r.failure_surface_angle_deg)
-      .add("closest_pair", r.closest_pair)
+      .add("failure_surface_angle_deg", r.failure_surface_angle_deg);
+  if (stages) {
+    // Paper Sec. 3.3: accelerating for [t] < 1, constant speed to 2, decelerating to 3, at rest.
+    scenario::JsonObject s;
+    s.add("L_norm_at_t_norm_1", stages->L_norm_at[0])
+        .add("L_norm_at_t_norm_2", stages->L_norm_at[1])
+        .add("L_norm_at_t_norm_3", stages->L_norm_at[2])
+        .add("speed_t_norm_0_1", stages->speed[0])
+        .add("speed_t_norm_1_2", stages->speed[1])
+        .add("speed_t_norm_2_3", stages->speed[2])
+        .add("speed_t_norm_3_end", stages->speed[3]);
+    j.add("spreading_stages", s);
+  }
+  j.add("closest_pair", r.closest_pair)
       .add("clumping", r.clumping)
       .add("timings", timings)
       .add("status", r.status);
@@ -218,6 +232,9 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
   sph::Simulation<Dim> sim(std::move(built.scene));
   scenario::SeriesWriter<Dim> series(out / "series.csv", config.kind);
   std::vector<scenario::RunObserver<Dim>*> observers{&series};
+  scenario::SpreadingRecorder<Dim> spreading;
+  const bool collapse = config.kind == scenario::CaseKind::column;
+  if (collapse) observers.push_back(&spreading);
   std::unique_ptr<scenario::RunObserver<Dim>> particles;
   if (config.output.particles) {
     particles = make_particle_writer<Dim>(out);
@@ -316,6 +333,7 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
     counts.deferred = rve->deferred_updates();
   }
   const auto& m = result.final_metrics;
+  const scenario::SpreadingStages stages = spreading.stages();
   if (result.interrupted) {
     const char* name = stop.signal_number() == SIGINT ? "SIGINT" : "SIGTERM";
     result.status = std::string("interrupted by ") + name + ": checkpoint " +
@@ -345,6 +363,15 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
                       ? ("from t = " + std::to_string(result.time_to_rest) + " s").c_str()
                       : "not reached");
     console.line(buf);
+    if (collapse && m.t_norm >= 1.0) {
+      const scenario::SpreadingStages& st = stages;
+      std::snprintf(buf, sizeof buf,
+                    "spreading: [L] = %.3g, %.3g, %.3g at [t] = 1, 2, 3; mean d[L]/d[t] %.3g, "
+                    "%.3g, %.3g, %.3g over [t] 0-1, 1-2, 2-3, 3-end",
+                    st.L_norm_at[0], st.L_norm_at[1], st.L_norm_at[2], st.speed[0], st.speed[1],
+                    st.speed[2], st.speed[3]);
+      console.line(buf);
+    }
     if (config.kind == scenario::CaseKind::dam_break) {
       std::snprintf(buf, sizeof buf, "dam break: T = %.3g, Z = %.3g, eta = %.3g", m.T, m.Z, m.eta);
       console.line(buf);
@@ -364,8 +391,9 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
     if (result.unstable) console.line(result.status);
   }
   console.line("outputs in " + out.string());
-  scenario::write_file_atomically(out / "summary.json",
-                                  summary_json(config, result, threads, counts));
+  scenario::write_file_atomically(
+      out / "summary.json",
+      summary_json(config, result, threads, counts, collapse ? &stages : nullptr));
   scenario::write_file_atomically(out / "log.txt", console.log());
   if (result.interrupted) return kExitInterrupted;
   return result.unstable ? kExitUnstable : kExitOk;
