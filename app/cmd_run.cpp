@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -364,13 +365,17 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
                       : "not reached");
     console.line(buf);
     if (collapse && m.t_norm >= 1.0) {
-      const scenario::SpreadingStages& st = stages;
-      std::snprintf(buf, sizeof buf,
-                    "spreading: [L] = %.3g, %.3g, %.3g at [t] = 1, 2, 3; mean d[L]/d[t] %.3g, "
-                    "%.3g, %.3g, %.3g over [t] 0-1, 1-2, 2-3, 3-end",
-                    st.L_norm_at[0], st.L_norm_at[1], st.L_norm_at[2], st.speed[0], st.speed[1],
-                    st.speed[2], st.speed[3]);
-      console.line(buf);
+      // A stage the run did not reach is "-".
+      const auto value = [](double v) {
+        char text[32] = "-";
+        if (std::isfinite(v)) std::snprintf(text, sizeof text, "%.3g", v);
+        return std::string(text);
+      };
+      const auto& l = stages.L_norm_at;
+      const auto& v = stages.speed;
+      console.line("spreading: [L] = " + value(l[0]) + ", " + value(l[1]) + ", " + value(l[2]) +
+                   " at [t] = 1, 2, 3; mean d[L]/d[t] " + value(v[0]) + ", " + value(v[1]) + ", " +
+                   value(v[2]) + ", " + value(v[3]) + " over [t] 0-1, 1-2, 2-3, 3-end");
     }
     if (config.kind == scenario::CaseKind::dam_break) {
       std::snprintf(buf, sizeof buf, "dam break: T = %.3g, Z = %.3g, eta = %.3g", m.T, m.Z, m.eta);
