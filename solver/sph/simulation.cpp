@@ -146,30 +146,27 @@ void Simulation<Dim>::find_wall_neighbours() {
   }
   // Transposed by a counting sort over the wall particles; filling in ascending material order
   // keeps each wall's sums in the order of a scan from its side.
+  const auto each_pair = [&](auto&& visit) {
+    for (std::ptrdiff_t b = 0; b < blocks; ++b) {
+      const PairList::Block& pairs = material_wall_candidates_.block(b);
+      const std::size_t begin = b * PairList::kBlockSize;
+      const std::size_t end = std::min(begin + PairList::kBlockSize, n);
+      for (std::size_t k = begin; k < end; ++k)
+        pairs.for_each(k - begin, [&](std::uint32_t s, double r2) { visit(k, s, r2); });
+    }
+  };
   auto& wn = wall_neighbours_;
   wn.begin.assign(m + 1, 0);
-  for (std::ptrdiff_t b = 0; b < blocks; ++b) {
-    const PairList::Block& pairs = material_wall_candidates_.block(b);
-    const std::size_t begin = b * PairList::kBlockSize;
-    const std::size_t end = std::min(begin + PairList::kBlockSize, n);
-    for (std::size_t k = begin; k < end; ++k)
-      pairs.for_each(k - begin, [&](std::uint32_t s, double) { ++wn.begin[s + 1]; });
-  }
+  each_pair([&](std::size_t, std::uint32_t s, double) { ++wn.begin[s + 1]; });
   for (std::size_t s = 0; s < m; ++s) wn.begin[s + 1] += wn.begin[s];
   wn.material.resize(wn.begin[m]);
   wn.value.resize(wn.begin[m]);
   wn.fill.assign(wn.begin.begin(), wn.begin.end() - 1);
-  for (std::ptrdiff_t b = 0; b < blocks; ++b) {
-    const PairList::Block& pairs = material_wall_candidates_.block(b);
-    const std::size_t begin = b * PairList::kBlockSize;
-    const std::size_t end = std::min(begin + PairList::kBlockSize, n);
-    for (std::size_t k = begin; k < end; ++k)
-      pairs.for_each(k - begin, [&](std::uint32_t s, double r2) {
-        const std::uint32_t q = wn.fill[s]++;
-        wn.material[q] = static_cast<std::uint32_t>(k);
-        wn.value[q] = r2;
-      });
-  }
+  each_pair([&](std::size_t k, std::uint32_t s, double r2) {
+    const std::uint32_t q = wn.fill[s]++;
+    wn.material[q] = static_cast<std::uint32_t>(k);
+    wn.value[q] = r2;
+  });
   const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(wn.value.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t q = 0; q < count; ++q) wn.value[q] = kernel_.value(std::sqrt(wn.value[q]));
