@@ -60,7 +60,7 @@ template <int Dim>
 std::string encode_simulation(const sph::Simulation<Dim>& sim) {
   BinaryWriter w;
   const std::size_t n = sim.scene().particles.size(), m = sim.scene().wall_particles.size();
-  w.reserve(1024 + 8 * (n * (4 * Dim + 2 * Dim * Dim + 2 * 9 + 6) + m * (2 * Dim + 11)));
+  w.reserve(1024 + 8 * (n * (5 * Dim + 2 * Dim * Dim + 2 * 9 + 6) + m * (2 * Dim + 11)));
   const sph::LoopState s = sim.loop_state();
   w.f64(s.time);
   w.f64(s.last_dt);
@@ -105,6 +105,10 @@ std::string encode_simulation(const sph::Simulation<Dim>& sim) {
   w.matrices(wp.velocity);
   w.numbers(wp.density);
   w.numbers(wp.wetted);
+  // The material's positions at its last neighbour search: the Verlet candidates follow from
+  // them (empty before the first search).
+  const auto searched = sim.searched_positions();
+  w.matrices(std::vector<sph::Vec<Dim>>(searched.begin(), searched.end()));
   return w.take();
 }
 
@@ -161,12 +165,18 @@ void restore_simulation(sph::Simulation<Dim>& sim, std::string_view bytes,
   read_same_size(r, wp.velocity, m, "wall particle velocity");
   read_same_size(r, wp.density, m, "wall particle density");
   read_same_size(r, wp.wetted, m, "wall particle wetted");
+  std::vector<sph::Vec<Dim>> searched;
+  r.matrices(searched);
+  if (!searched.empty() && searched.size() != n)
+    r.fail("searched positions have " + std::to_string(searched.size()) + " entries, the scene " +
+           std::to_string(n));
   r.finish();
 
   scene.particles = std::move(p);
   scene.walls = std::move(walls);
   scene.wall_particles = std::move(wp);
   sim.restore_loop_state(s);
+  sim.restore_searched_positions(std::move(searched));
 }
 
 std::string encode_material(const material::Material& material) {

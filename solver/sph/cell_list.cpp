@@ -56,6 +56,13 @@ void CellList<Dim>::build(std::span<const Vec<Dim>> points, double cell_size, in
   }
 }
 
+template <int Dim>
+void CellList<Dim>::refresh(std::span<const Vec<Dim>> points) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(sorted_index_.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < n; ++k) sorted_position_[k] = points[sorted_index_[k]];
+}
+
 template class CellList<2>;
 template class CellList<3>;
 

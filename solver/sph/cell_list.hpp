@@ -61,6 +61,10 @@ class CellList {
     }
   }
 
+  // Takes the points' new positions into the sorted copy, keeping the order and the cells of the
+  // last build (the points must be the same, in the same numbering).
+  void refresh(std::span<const Vec<Dim>> points);
+
   // Original index of the k-th point in the sorted order, and the points in that order.
   std::span<const std::uint32_t> order() const { return sorted_index_; }
   std::span<const Vec<Dim>> sorted_positions() const { return sorted_position_; }

@@ -4,6 +4,7 @@
 // grouped in blocks of consecutive indices so that threads fill the blocks independently; the
 // content does not depend on which thread filled which block.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace mesosph::sph {
@@ -31,6 +32,12 @@ class PairList {
     void for_each(std::size_t local, Visitor&& visit) const {
       const std::uint32_t begin = local == 0 ? 0 : end_[local - 1];
       for (std::uint32_t q = begin; q < end_[local]; ++q) visit(neighbour_[q], weight_[q]);
+    }
+
+    // The neighbours of the block's `local`-th particle, in insertion order.
+    std::span<const std::uint32_t> neighbours(std::size_t local) const {
+      const std::uint32_t begin = local == 0 ? 0 : end_[local - 1];
+      return {neighbour_.data() + begin, end_[local] - begin};
     }
 
    private:

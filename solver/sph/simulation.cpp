@@ -99,32 +99,159 @@ double Simulation<Dim>::stable_time_step() const {
 template <int Dim>
 void Simulation<Dim>::build_neighbour_lists() {
   ScopedTimer timer(timings_.neighbour_search);
-  const double cell = kernel_.support_radius();
-  // Cells of edge h and a stencil of 5^Dim: the candidates fill 5^Dim h^Dim instead of 6^Dim
-  // h^Dim around the support (125 instead of 216 in 3D for a sphere of 33.5 h^3).
-  material_cells_.build(scene_.particles.position, 0.5 * cell, 2);
-  const auto& w = scene_.wall_particles;
-  bool moving = false;
-  for (const auto& wall : scene_.walls)
-    moving = moving || (wall.active && wall.velocity.squaredNorm() > 0.0);
-  if (walls_changed_ || moving) {
+  const auto& p = scene_.particles;
+  const double radius = kernel_.support_radius();
+  const double skin = scene_.sph.neighbour_skin * kernel_.smoothing_length();
+  const double search = radius + skin;
+  // A moving wall (the gate) changes its dummies' positions and cells at every step, as long as
+  // some material particle is within reach of them.
+  const std::vector<std::uint8_t> reach = walls_in_reach(search);
+  bool moving = false, reach_changed = reach.size() != wall_in_reach_.size();
+  for (std::size_t i = 0; i < scene_.walls.size(); ++i) {
+    const Wall<Dim>& wall = scene_.walls[i];
+    if (!wall.active || wall.velocity.squaredNorm() == 0.0) continue;
+    moving = moving || reach[i];
+    reach_changed = reach_changed || reach[i] != wall_in_reach_[i];
+  }
+  wall_in_reach_ = reach;
+  const bool search_walls = walls_changed_ || moving || reach_changed;
+  const bool search_material =
+      !candidates_valid_ || searched_position_.size() != p.size() || candidates_expired(skin);
+  if (search_material) {
+    // Cells of edge (2h + skin) / 2 and a stencil of 5^Dim: the candidates fill 5^Dim of them
+    // instead of 6^Dim around the search sphere (125 instead of 216 in 3D).
+    material_cells_.build(p.position, 0.5 * search, 2);
+    searched_position_.assign(p.position.begin(), p.position.end());
+    find_material_candidates(search);
+    candidates_valid_ = true;
+    ++neighbour_searches_;
+  } else if (search_restored_) {
+    // A resumed run: the cells and candidates of the search the checkpointed run last made,
+    // from the positions it made it at, so that both go on with the same sums in the same order.
+    material_cells_.build(searched_position_, 0.5 * search, 2);
+    find_material_candidates(search);
+    material_cells_.refresh(p.position);
+  } else {
+    material_cells_.refresh(p.position);
+  }
+  search_restored_ = false;
+  if (search_walls) {
+    const auto& w = scene_.wall_particles;
     active_wall_positions_.clear();
     active_wall_index_.clear();
     for (std::size_t k = 0; k < w.size(); ++k) {
-      if (!scene_.walls[w.wall[k]].active) continue;
+      if (!scene_.walls[w.wall[k]].active || !wall_in_reach_[w.wall[k]]) continue;
       active_wall_positions_.push_back(w.position[k]);
       active_wall_index_.push_back(static_cast<std::uint32_t>(k));
     }
-    wall_cells_.build(active_wall_positions_, cell);
+    wall_cells_.build(active_wall_positions_, search);
     walls_changed_ = false;
   }
+  // From the positions of now: these stay candidates until the material's next search, as no
+  // particle moves more than half the skin from where that search saw it.
+  if (search_walls || search_material) find_wall_candidates(search);
   find_wall_neighbours();
+}
+
+template <int Dim>
+std::vector<std::uint8_t> Simulation<Dim>::walls_in_reach(double search_radius) const {
+  // A moving wall is out of reach while the box of its dummies lies farther than the search
+  // radius from the box of the material in some direction (the lifted gate, once its lowest
+  // dummy is above the column): none of its dummies can then have a pair, and it is left out of
+  // the search. Static walls always take part.
+  const auto& walls = scene_.walls;
+  std::vector<std::uint8_t> reach(walls.size(), 1);
+  bool any_moving = false;
+  for (const auto& wall : walls)
+    any_moving = any_moving || (wall.active && wall.velocity.squaredNorm() > 0.0);
+  if (!any_moving) return reach;
+  const auto box = [](auto&& positions, auto&& include) {
+    Vec<Dim> lo = Vec<Dim>::Constant(std::numeric_limits<double>::max());
+    Vec<Dim> hi = Vec<Dim>::Constant(std::numeric_limits<double>::lowest());
+    for (std::size_t k = 0; k < positions.size(); ++k) {
+      if (!include(k)) continue;
+      lo = lo.cwiseMin(positions[k]);
+      hi = hi.cwiseMax(positions[k]);
+    }
+    return std::make_pair(lo, hi);
+  };
+  const auto [material_lo, material_hi] =
+      box(scene_.particles.position, [](std::size_t) { return true; });
+  const auto& w = scene_.wall_particles;
+  for (std::size_t i = 0; i < walls.size(); ++i) {
+    if (!walls[i].active || walls[i].velocity.squaredNorm() == 0.0) continue;
+    const auto [lo, hi] =
+        box(w.position, [&](std::size_t k) { return w.wall[k] == static_cast<std::int32_t>(i); });
+    for (int d = 0; d < Dim; ++d)
+      if (lo[d] - material_hi[d] > search_radius || material_lo[d] - hi[d] > search_radius)
+        reach[i] = 0;
+  }
+  return reach;
+}
+
+template <int Dim>
+bool Simulation<Dim>::candidates_expired(double skin) const {
+  // Two particles that each moved less than half the skin are still candidates if they came
+  // within the support.
+  const auto& x = scene_.particles.position;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(x.size());
+  double largest = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : largest)
+  for (std::ptrdiff_t i = 0; i < n; ++i)
+    largest = std::max(largest, (x[i] - searched_position_[i]).squaredNorm());
+  return 4.0 * largest >= skin * skin;
+}
+
+template <int Dim>
+void Simulation<Dim>::find_material_candidates(double search_radius) {
+  const auto positions = material_cells_.sorted_positions();
+  const std::size_t n = positions.size();
+  const double r2_search = search_radius * search_radius;
+  material_candidates_.resize(n);
+  const std::ptrdiff_t blocks = static_cast<std::ptrdiff_t>(material_candidates_.block_count());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::ptrdiff_t b = 0; b < blocks; ++b) {
+    PairList::Block& pairs = material_candidates_.block(b);
+    pairs.clear();
+    const std::size_t begin = b * PairList::kBlockSize;
+    const std::size_t end = std::min(begin + PairList::kBlockSize, n);
+    for (std::size_t k = begin; k < end; ++k) {
+      const Vec<Dim> xi = positions[k];
+      material_cells_.for_each_candidate_range(xi, [&](std::uint32_t first, std::uint32_t last) {
+        for (std::uint32_t j = first; j < last; ++j)
+          if (j != k && (xi - positions[j]).squaredNorm() < r2_search) pairs.add(j, 0.0);
+      });
+      pairs.close_particle();
+    }
+  }
+}
+
+template <int Dim>
+void Simulation<Dim>::find_wall_candidates(double search_radius) {
+  const auto positions = material_cells_.sorted_positions();
+  const std::size_t n = positions.size();
+  wall_candidates_.resize(n);
+  const std::ptrdiff_t blocks = static_cast<std::ptrdiff_t>(wall_candidates_.block_count());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::ptrdiff_t b = 0; b < blocks; ++b) {
+    PairList::Block& pairs = wall_candidates_.block(b);
+    pairs.clear();
+    const std::size_t begin = b * PairList::kBlockSize;
+    const std::size_t end = std::min(begin + PairList::kBlockSize, n);
+    for (std::size_t k = begin; k < end; ++k) {
+      wall_cells_.for_each_sorted_within(
+          positions[k], search_radius,
+          [&](std::uint32_t s, const Vec<Dim>&) { pairs.add(s, 0.0); });
+      pairs.close_particle();
+    }
+  }
 }
 
 template <int Dim>
 void Simulation<Dim>::find_wall_neighbours() {
   const auto positions = material_cells_.sorted_positions();
-  const double radius = kernel_.support_radius();
+  const auto wall_positions = wall_cells_.sorted_positions();
+  const double r2_max = kernel_.support_radius() * kernel_.support_radius();
   const std::size_t n = positions.size();
   const std::size_t m = wall_cells_.order().size();
   material_wall_candidates_.resize(n);
@@ -133,14 +260,16 @@ void Simulation<Dim>::find_wall_neighbours() {
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::ptrdiff_t b = 0; b < blocks; ++b) {
     PairList::Block& pairs = material_wall_candidates_.block(b);
+    const PairList::Block& candidates = wall_candidates_.block(b);
     pairs.clear();
     const std::size_t begin = b * PairList::kBlockSize;
     const std::size_t end = std::min(begin + PairList::kBlockSize, n);
     for (std::size_t k = begin; k < end; ++k) {
       const Vec<Dim> xi = positions[k];
-      wall_cells_.for_each_sorted_within(xi, radius, [&](std::uint32_t s, const Vec<Dim>& xw) {
-        pairs.add(s, (xi - xw).squaredNorm());
-      });
+      for (const std::uint32_t s : candidates.neighbours(k - begin)) {
+        const double r2 = (xi - wall_positions[s]).squaredNorm();
+        if (r2 < r2_max) pairs.add(s, r2);
+      }
       pairs.close_particle();
     }
   }
@@ -322,13 +451,15 @@ void Simulation<Dim>::compute_accelerations() {
 #pragma omp parallel reduction(max : max_signal, max_acceleration)
   {
     // Candidates of the particle at hand: the scan keeps every candidate and advances only past
-    // those within the support, so that the 1-in-6 hit rate costs no branch mispredictions.
+    // those within the support, so that the misses (1 in 6 of a cell scan, fewer with the
+    // Verlet skin) cost no branch mispredictions.
     std::vector<std::uint32_t> hit;
     std::vector<double> hit_r2, hit_dw;
 #pragma omp for schedule(dynamic, 1)
     for (std::ptrdiff_t b = 0; b < blocks; ++b) {
       PairList::Block& pairs = material_pairs_.block(b);
       PairList::Block& wall_pairs = wall_pairs_.block(b);
+      const PairList::Block& candidate_block = material_candidates_.block(b);
       pairs.clear();
       wall_pairs.clear();
       const std::size_t begin = b * PairList::kBlockSize;
@@ -341,18 +472,17 @@ void Simulation<Dim>::compute_accelerations() {
         const Mat<Dim> sigma_i = sorted_.stress[k];
 
         std::size_t hits = 0;
-        material_cells_.for_each_candidate_range(xi, [&](std::uint32_t first, std::uint32_t last) {
-          if (hit.size() < hits + (last - first)) {
-            hit.resize(2 * (hits + (last - first)));
-            hit_r2.resize(hit.size());
-          }
-          for (std::uint32_t j = first; j < last; ++j) {
-            const double r2 = (xi - positions[j]).squaredNorm();
-            hit[hits] = j;
-            hit_r2[hits] = r2;
-            hits += (r2 < r2_max) & (j != k);
-          }
-        });
+        const std::span<const std::uint32_t> candidates = candidate_block.neighbours(k - begin);
+        if (hit.size() < candidates.size()) {
+          hit.resize(2 * candidates.size());
+          hit_r2.resize(hit.size());
+        }
+        for (const std::uint32_t j : candidates) {
+          const double r2 = (xi - positions[j]).squaredNorm();
+          hit[hits] = j;
+          hit_r2[hits] = r2;
+          hits += r2 < r2_max;
+        }
 
         // One pair term of Eq. 5: m_j [(sigma_i + sigma_j) / (rho_i rho_j) - Pi_ij I] grad_i W.
         // The paper writes +Pi_ij; with tension-positive stress the viscous pressure enters with

@@ -3,6 +3,7 @@
 // momentum (Eq. 5) with Monaghan viscosity (Eq. 6), Coulomb floor friction, symplectic Euler
 // integration, and the objective stress update through the material.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "solver/sph/cell_list.hpp"
@@ -66,13 +67,35 @@ class Simulation {
   // Puts back a checkpointed loop state; the scene's state is restored through mutable_scene().
   // The next step rebuilds its neighbour structures.
   void restore_loop_state(const LoopState& state);
-  // The next step builds every neighbour structure from the positions alone, as the first step
-  // after a restore does: taken at each checkpoint, so that an uninterrupted run and one resumed
-  // from the checkpoint do the same arithmetic.
+  // The next step searches the walls' pairs from the positions alone, as the first step after a
+  // restore does: taken at each checkpoint, so that an uninterrupted run and one resumed from the
+  // checkpoint do the same arithmetic. (The material's candidates come back from the searched
+  // positions the checkpoint keeps.)
   void rebuild_neighbour_lists_next_step() { walls_changed_ = true; }
+  // Neighbour searches so far (sph.neighbour_skin lets one serve many steps).
+  std::uint64_t neighbour_searches() const { return neighbour_searches_; }
+  // The material's positions at its last neighbour search (empty before the first): the
+  // candidates follow from them, so a checkpoint keeps them, and a restore takes them back for
+  // the next step to rebuild the same candidates.
+  std::span<const Vec<Dim>> searched_positions() const {
+    return candidates_valid_ ? std::span<const Vec<Dim>>(searched_position_)
+                             : std::span<const Vec<Dim>>();
+  }
+  void restore_searched_positions(std::vector<Vec<Dim>> positions) {
+    searched_position_ = std::move(positions);
+    candidates_valid_ = searched_position_.size() == scene_.particles.size();
+    search_restored_ = candidates_valid_;
+  }
 
  private:
   void build_neighbour_lists();
+  // Per wall: whether it takes part in the search (a moving wall far from all material does
+  // not).
+  std::vector<std::uint8_t> walls_in_reach(double search_radius) const;
+  // Whether some particle has moved half the Verlet skin since the last search.
+  bool candidates_expired(double skin) const;
+  void find_material_candidates(double search_radius);
+  void find_wall_candidates(double search_radius);
   void find_wall_neighbours();
   void gather_material_state();
   void extrapolate_wall_state();
@@ -95,6 +118,15 @@ class Simulation {
   std::vector<Vec<Dim>> active_wall_positions_;
   std::vector<std::uint32_t> active_wall_index_;
   bool walls_changed_ = true;
+  // Verlet candidates (sph.neighbour_skin): every pair within 2h + skin at the last search, by
+  // material particle in the cell list's order, in the order a scan of its cells visits them;
+  // material-material as sorted material indices, material-wall as sorted wall indices.
+  PairList material_candidates_, wall_candidates_;  // weights unused
+  std::vector<Vec<Dim>> searched_position_;         // positions at the last search, original order
+  bool candidates_valid_ = false;
+  std::vector<std::uint8_t> wall_in_reach_;  // per wall, as walls_in_reach found it last step
+  bool search_restored_ = false;  // the next step rebuilds the candidates of searched_position_
+  std::uint64_t neighbour_searches_ = 0;
   // Material state copied into the cell list's order each step, so that the neighbours a scan
   // visits lie next to each other in memory. Positions are the cell list's sorted copy.
   struct SortedMaterial {

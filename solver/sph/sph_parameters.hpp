@@ -49,6 +49,12 @@ struct SphParameters {
   // tall column: 1 % of the reference and dt at a tenth within 0.05 s); flowing granular
   // columns keep 17-31 % (263-490 kg/m^3 at 1569). 0 disables the check.
   double density_floor = 0.02;
+  // Verlet skin, in units of h: the neighbour candidates of one search hold every pair closer
+  // than the support 2h + skin, so they serve the following steps until some particle has
+  // moved half the skin since the search (or a wall moves, or a checkpoint is taken). The pairs
+  // each step finds are exactly those within 2h; only the order of their sums depends on when
+  // the last search was. 0 searches at every step. Case files: 0.1 in 3D, 0 in plane strain.
+  double neighbour_skin = 0.0;
   double smoothing_length() const { return h_over_spacing * spacing; }
 };
 

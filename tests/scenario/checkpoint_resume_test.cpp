@@ -236,6 +236,29 @@ TEST(CheckpointResume, DruckerPragerCollapse) {
   fs::remove_all(base);
 }
 
+TEST(CheckpointResume, VerletCandidatesComeBack) {
+  // With a Verlet skin the candidates of the last search serve the steps after the checkpoint:
+  // the resumed run must rebuild them from the positions that search saw, not from its own.
+  // The gate is removed at the release, so the walls stand still and the flowing column is
+  // searched again every few tens of steps.
+  const CaseConfig config =
+      read_case_file(fs::path(MESOSPH_CASES_DIR) / "validation/bui2008.toml",
+                     {"sph.spacing=0.01", "case.end_time=0.1", "settling.duration=0.02",
+                      "output.interval=0.01", "sph.neighbour_skin=0.1"});
+  const auto base = scratch("verlet");
+  const Outcome<2> whole = run<2>(config, base / "whole", {});
+  const std::uint64_t half = whole.result.steps / 2;
+  const Outcome<2> first = run<2>(config, base / "part", {0.0, half, nullptr});
+  ASSERT_TRUE(first.result.interrupted);
+  const Outcome<2> second = run<2>(config, base / "part", {0.0, 0, &first.last});
+  expect_same_end(whole, second);
+  // And taking checkpoints along the way does not change the run either.
+  const Outcome<2> checkpointed = run<2>(config, base / "checkpointed", {0.013, 0, nullptr});
+  EXPECT_GT(checkpointed.checkpoints, 5);
+  expect_same_end(whole, checkpointed);
+  fs::remove_all(base);
+}
+
 TEST(CheckpointResume, RveSlabIn3D) {
   const CaseConfig config = read_case_file(
       fs::path(MESOSPH_CASES_DIR) / "collapse/cell500.toml",

@@ -99,6 +99,35 @@ TEST(Simulation, ResultsDoNotDependOnTheThreadCount) {
   EXPECT_LE(worst, 1e-15);
 }
 
+TEST(Simulation, VerletSkinFindsEveryPairOfTheSupport) {
+  // The block's particles move at up to 5 m/s, several times the skin of 0.2 h in 120 steps,
+  // and their pairs cross the support: the candidates of one search serve several steps and
+  // are renewed many times, and the pairs each step uses must still be all those within 2h.
+  // Only the order of the sums may differ from a search at every step.
+  auto run = [](double skin) {
+    Scene<2> scene = free_block<2>(13);
+    for (auto& v : scene.particles.velocity) v *= 10.0;  // pairs cross the support often
+    scene.sph.neighbour_skin = skin;
+    Simulation<2> sim(scene);
+    for (int s = 0; s < 120; ++s) sim.step();
+    return std::make_pair(sim.scene().particles, sim.neighbour_searches());
+  };
+  const auto [every, searches_every] = run(0.0);
+  const auto [skin, searches_skin] = run(0.2);
+  EXPECT_EQ(searches_every, 120u);
+  EXPECT_GE(searches_skin, 2u);
+  EXPECT_LE(searches_skin, 40u);
+  double worst = 0.0, moved = 0.0;
+  for (std::size_t i = 0; i < every.size(); ++i) {
+    worst = std::max(worst, (every.position[i] - skin.position[i]).norm());
+    moved = std::max(moved, (every.position[i] - every.initial_position[i]).norm());
+  }
+  std::printf("largest displacement %.3g m, largest difference %.3g m, %llu searches\n", moved,
+              worst, static_cast<unsigned long long>(searches_skin));
+  EXPECT_GT(moved, 0.2 * 1.3 * 0.01);  // beyond the skin: the candidates had to be renewed
+  EXPECT_LT(worst, 1e-12);
+}
+
 // Linear elasticity whose particles all say their tangent carries no wave (an RVE with every
 // contact open): the time step then follows the viscosity's share of the signal speed.
 class NoTangent final : public material::Material {
