@@ -35,6 +35,26 @@ inline double artificial_viscosity(const SphParameters& p, double h, double v_do
   return (-p.viscosity_alpha * c_ij * phi + p.viscosity_beta * phi * phi) / rho_ij;
 }
 
+// Fills `list` particle by particle, in blocks that the threads take in turn: visit(k, pairs)
+// adds the pairs of the k-th particle (sorted order) to its block. The content does not depend
+// on the thread count.
+template <class Visit>
+void fill_by_particle(PairList& list, std::size_t n, Visit&& visit) {
+  list.resize(n);
+  const std::ptrdiff_t blocks = static_cast<std::ptrdiff_t>(list.block_count());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::ptrdiff_t b = 0; b < blocks; ++b) {
+    PairList::Block& pairs = list.block(b);
+    pairs.clear();
+    const std::size_t begin = b * PairList::kBlockSize;
+    const std::size_t end = std::min(begin + PairList::kBlockSize, n);
+    for (std::size_t k = begin; k < end; ++k) {
+      visit(k, pairs);
+      pairs.close_particle();
+    }
+  }
+}
+
 }  // namespace
 
 template <int Dim>
@@ -205,46 +225,23 @@ bool Simulation<Dim>::candidates_expired(double skin) const {
 template <int Dim>
 void Simulation<Dim>::find_material_candidates(double search_radius) {
   const auto positions = material_cells_.sorted_positions();
-  const std::size_t n = positions.size();
   const double r2_search = search_radius * search_radius;
-  material_candidates_.resize(n);
-  const std::ptrdiff_t blocks = static_cast<std::ptrdiff_t>(material_candidates_.block_count());
-#pragma omp parallel for schedule(dynamic, 1)
-  for (std::ptrdiff_t b = 0; b < blocks; ++b) {
-    PairList::Block& pairs = material_candidates_.block(b);
-    pairs.clear();
-    const std::size_t begin = b * PairList::kBlockSize;
-    const std::size_t end = std::min(begin + PairList::kBlockSize, n);
-    for (std::size_t k = begin; k < end; ++k) {
-      const Vec<Dim> xi = positions[k];
-      material_cells_.for_each_candidate_range(xi, [&](std::uint32_t first, std::uint32_t last) {
-        for (std::uint32_t j = first; j < last; ++j)
-          if (j != k && (xi - positions[j]).squaredNorm() < r2_search) pairs.add(j, 0.0);
-      });
-      pairs.close_particle();
-    }
-  }
+  fill_by_particle(material_candidates_, positions.size(), [&](std::size_t k, auto& pairs) {
+    const Vec<Dim> xi = positions[k];
+    material_cells_.for_each_candidate_range(xi, [&](std::uint32_t first, std::uint32_t last) {
+      for (std::uint32_t j = first; j < last; ++j)
+        if (j != k && (xi - positions[j]).squaredNorm() < r2_search) pairs.add(j, 0.0);
+    });
+  });
 }
 
 template <int Dim>
 void Simulation<Dim>::find_wall_candidates(double search_radius) {
   const auto positions = material_cells_.sorted_positions();
-  const std::size_t n = positions.size();
-  wall_candidates_.resize(n);
-  const std::ptrdiff_t blocks = static_cast<std::ptrdiff_t>(wall_candidates_.block_count());
-#pragma omp parallel for schedule(dynamic, 1)
-  for (std::ptrdiff_t b = 0; b < blocks; ++b) {
-    PairList::Block& pairs = wall_candidates_.block(b);
-    pairs.clear();
-    const std::size_t begin = b * PairList::kBlockSize;
-    const std::size_t end = std::min(begin + PairList::kBlockSize, n);
-    for (std::size_t k = begin; k < end; ++k) {
-      wall_cells_.for_each_sorted_within(
-          positions[k], search_radius,
-          [&](std::uint32_t s, const Vec<Dim>&) { pairs.add(s, 0.0); });
-      pairs.close_particle();
-    }
-  }
+  fill_by_particle(wall_candidates_, positions.size(), [&](std::size_t k, auto& pairs) {
+    wall_cells_.for_each_sorted_within(
+        positions[k], search_radius, [&](std::uint32_t s, const Vec<Dim>&) { pairs.add(s, 0.0); });
+  });
 }
 
 template <int Dim>
@@ -254,25 +251,16 @@ void Simulation<Dim>::find_wall_neighbours() {
   const double r2_max = kernel_.support_radius() * kernel_.support_radius();
   const std::size_t n = positions.size();
   const std::size_t m = wall_cells_.order().size();
-  material_wall_candidates_.resize(n);
+  fill_by_particle(material_wall_candidates_, n, [&](std::size_t k, auto& pairs) {
+    const Vec<Dim> xi = positions[k];
+    const PairList::Block& candidates = wall_candidates_.block(k / PairList::kBlockSize);
+    for (const std::uint32_t s : candidates.neighbours(k % PairList::kBlockSize)) {
+      const double r2 = (xi - wall_positions[s]).squaredNorm();
+      if (r2 < r2_max) pairs.add(s, r2);
+    }
+  });
   const std::ptrdiff_t blocks =
       static_cast<std::ptrdiff_t>(material_wall_candidates_.block_count());
-#pragma omp parallel for schedule(dynamic, 1)
-  for (std::ptrdiff_t b = 0; b < blocks; ++b) {
-    PairList::Block& pairs = material_wall_candidates_.block(b);
-    const PairList::Block& candidates = wall_candidates_.block(b);
-    pairs.clear();
-    const std::size_t begin = b * PairList::kBlockSize;
-    const std::size_t end = std::min(begin + PairList::kBlockSize, n);
-    for (std::size_t k = begin; k < end; ++k) {
-      const Vec<Dim> xi = positions[k];
-      for (const std::uint32_t s : candidates.neighbours(k - begin)) {
-        const double r2 = (xi - wall_positions[s]).squaredNorm();
-        if (r2 < r2_max) pairs.add(s, r2);
-      }
-      pairs.close_particle();
-    }
-  }
   // Transposed by a counting sort over the wall particles; filling in ascending material order
   // keeps each wall's sums in the order of a scan from its side.
   const auto each_pair = [&](auto&& visit) {
