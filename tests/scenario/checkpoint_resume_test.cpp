@@ -221,18 +221,31 @@ TEST(CheckpointResume, JaumannFrameAndARemovedGateComeBack) {
   fs::remove_all(base);
 }
 
+// Bui et al.'s Drucker-Prager column, coarse: a material without state of its own, a no-slip
+// floor, the gate removed at the release.
+CaseConfig drucker_prager_case(std::vector<std::string> extra = {}) {
+  std::vector<std::string> overrides{"sph.spacing=0.01", "case.end_time=0.1",
+                                     "settling.duration=0.02", "output.interval=0.01"};
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
+  return read_case_file(fs::path(MESOSPH_CASES_DIR) / "validation/bui2008.toml", overrides);
+}
+
+// Stopped half way and continued from the checkpoint, the run ends where the whole one does.
+template <int Dim>
+void expect_resume_from_half_way(const CaseConfig& config, const fs::path& base,
+                                 const Outcome<Dim>& whole) {
+  const std::uint64_t half = whole.result.steps / 2;
+  const Outcome<Dim> first = run<Dim>(config, base / "part", {0.0, half, nullptr});
+  ASSERT_TRUE(first.result.interrupted);
+  const Outcome<Dim> second = run<Dim>(config, base / "part", {0.0, 0, &first.last});
+  expect_same_end(whole, second);
+}
+
 TEST(CheckpointResume, DruckerPragerCollapse) {
-  // A material without state of its own, a no-slip floor, the gate removed at the release.
-  const CaseConfig config = read_case_file(
-      fs::path(MESOSPH_CASES_DIR) / "validation/bui2008.toml",
-      {"sph.spacing=0.01", "case.end_time=0.1", "settling.duration=0.02", "output.interval=0.01"});
+  const CaseConfig config = drucker_prager_case();
   const auto base = scratch("dp");
   const Outcome<2> whole = run<2>(config, base / "whole", {});
-  const std::uint64_t half = whole.result.steps / 2;
-  const Outcome<2> first = run<2>(config, base / "part", {0.0, half, nullptr});
-  ASSERT_TRUE(first.result.interrupted);
-  const Outcome<2> second = run<2>(config, base / "part", {0.0, 0, &first.last});
-  expect_same_end(whole, second);
+  expect_resume_from_half_way(config, base, whole);
   fs::remove_all(base);
 }
 
@@ -241,17 +254,10 @@ TEST(CheckpointResume, VerletCandidatesComeBack) {
   // the resumed run must rebuild them from the positions that search saw, not from its own.
   // The gate is removed at the release, so the walls stand still and the flowing column is
   // searched again every few tens of steps.
-  const CaseConfig config =
-      read_case_file(fs::path(MESOSPH_CASES_DIR) / "validation/bui2008.toml",
-                     {"sph.spacing=0.01", "case.end_time=0.1", "settling.duration=0.02",
-                      "output.interval=0.01", "sph.neighbour_skin=0.1"});
+  const CaseConfig config = drucker_prager_case({"sph.neighbour_skin=0.1"});
   const auto base = scratch("verlet");
   const Outcome<2> whole = run<2>(config, base / "whole", {});
-  const std::uint64_t half = whole.result.steps / 2;
-  const Outcome<2> first = run<2>(config, base / "part", {0.0, half, nullptr});
-  ASSERT_TRUE(first.result.interrupted);
-  const Outcome<2> second = run<2>(config, base / "part", {0.0, 0, &first.last});
-  expect_same_end(whole, second);
+  expect_resume_from_half_way(config, base, whole);
   // And taking checkpoints along the way does not change the run either.
   const Outcome<2> checkpointed = run<2>(config, base / "checkpointed", {0.013, 0, nullptr});
   EXPECT_GT(checkpointed.checkpoints, 5);
