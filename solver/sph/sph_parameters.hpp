@@ -51,9 +51,10 @@ struct SphParameters {
   double density_floor = 0.02;
   // Verlet skin, in units of h: the neighbour candidates of one search hold every pair closer
   // than the support 2h + skin, so they serve the following steps until some particle has
-  // moved half the skin since the search (or a wall moves, or a checkpoint is taken). The pairs
-  // each step finds are exactly those within 2h; only the order of their sums depends on when
-  // the last search was. 0 searches at every step. Case files: 0.1 in 3D, 0 in plane strain.
+  // moved half the skin since the search (a moving wall within reach has its pairs searched at
+  // every step). The pairs each step finds are exactly those within 2h; only the order of
+  // their sums depends on when the last search was. 0 searches at every step. Case files: 0.1
+  // in 3D, 0 in plane strain.
   double neighbour_skin = 0.0;
   double smoothing_length() const { return h_over_spacing * spacing; }
 };
