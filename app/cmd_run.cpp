@@ -197,6 +197,9 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
     console.line("mesosph " MESOSPH_VERSION ": case " + config.name + " (" + config.file.string() +
                  ")");
   }
+  // What a run killed in the middle of a write left in DIR goes before anything is written.
+  for (const auto& file : scenario::remove_abandoned_temporaries(out))
+    console.line("removed " + file.string() + ", a file a killed run had half written");
   auto built = scenario::build_scene<Dim>(config);
   if (!resume) {
     std::snprintf(

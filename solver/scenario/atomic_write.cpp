@@ -1,11 +1,13 @@
 #include "solver/scenario/atomic_write.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -22,6 +24,28 @@ std::filesystem::path temporary_sibling(const std::filesystem::path& file) {
   name += std::to_string(getpid());
   name += file.extension().string();
   return file.parent_path() / name;
+}
+
+// The writer's process id of a file temporary_sibling named, or none for any other file.
+std::optional<pid_t> writer_of(const std::filesystem::path& file) {
+  const std::string name = file.filename().string();
+  if (!name.starts_with(".")) return std::nullopt;
+  const std::size_t mark = name.rfind(".tmp");
+  if (mark == std::string::npos || mark == 0) return std::nullopt;
+  const std::size_t digits = mark + 4;
+  std::size_t end = digits;
+  while (end < name.size() && name[end] >= '0' && name[end] <= '9') ++end;
+  // The digits are followed by the final extension or by nothing.
+  if (end == digits || end - digits > 9) return std::nullopt;
+  if (end < name.size() && (name[end] != '.' || name.find('.', end + 1) != std::string::npos))
+    return std::nullopt;
+  return static_cast<pid_t>(std::stol(name.substr(digits, end - digits)));
+}
+
+// kill(pid, 0) delivers nothing; ESRCH says no such process exists. EPERM (another user's
+// process) counts as running.
+bool process_is_gone(pid_t pid) {
+  return ::kill(pid, 0) != 0 && errno == ESRCH;
 }
 
 }  // namespace
@@ -100,6 +124,26 @@ void write_file_durably(const std::filesystem::path& file,
     ::fsync(dfd);  // best effort: some file systems refuse fsync on a directory
     ::close(dfd);
   }
+}
+
+}  // namespace mesosph::scenario
+
+namespace mesosph::scenario {
+
+std::vector<std::filesystem::path> remove_abandoned_temporaries(const std::filesystem::path& dir) {
+  // Collected first: removing entries while iterating a directory may skip some.
+  std::vector<std::filesystem::path> abandoned;
+  std::error_code error;
+  for (auto it = std::filesystem::recursive_directory_iterator(dir, error);
+       !error && it != std::filesystem::recursive_directory_iterator(); it.increment(error)) {
+    if (!it->is_regular_file(error)) continue;
+    const auto writer = writer_of(it->path());
+    if (writer && *writer != getpid() && process_is_gone(*writer)) abandoned.push_back(it->path());
+  }
+  std::vector<std::filesystem::path> removed;
+  for (const auto& file : abandoned)
+    if (std::filesystem::remove(file, error)) removed.push_back(file);
+  return removed;
 }
 
 }  // namespace mesosph::scenario

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "solver/scenario/atomic_write.hpp"
 #include "solver/scenario/checkpoint_error.hpp"
 
 namespace mesosph::scenario {
@@ -52,16 +53,8 @@ void prune_checkpoints(const std::filesystem::path& run_dir, int keep) {
   std::error_code error;
   for (std::size_t k = static_cast<std::size_t>(std::max(keep, 1)); k < files.size(); ++k)
     std::filesystem::remove(files[k], error);
-  // atomic_write's temporaries: ".<stem>.tmp<pid>.ckpt". Collected first: removing entries
-  // while iterating a directory may skip some.
-  std::vector<std::filesystem::path> temporaries;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(checkpoint_directory(run_dir), error)) {
-    const std::string name = entry.path().filename().string();
-    if (name.starts_with(".") && name.find(".tmp") != std::string::npos && name.ends_with(".ckpt"))
-      temporaries.push_back(entry.path());
-  }
-  for (const auto& t : temporaries) std::filesystem::remove(t, error);
+  // A killed writer's half checkpoint.
+  remove_abandoned_temporaries(checkpoint_directory(run_dir));
 }
 
 NewestCheckpoint newest_valid_checkpoint(const std::filesystem::path& run_dir) {

@@ -4,6 +4,8 @@
 #include "solver/scenario/checkpoint_file.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -155,8 +157,12 @@ TEST(CheckpointDirectory, KeepsTheNewestAndPicksTheNewestReadable) {
     c.header.step = step;
     write_checkpoint(checkpoint_path(run, step), c);
   }
-  // A killed writer's temporary and a foreign file.
-  std::ofstream(checkpoint_directory(run) / ".0000009999.tmp12345.ckpt") << "half";
+  // A killed writer's temporary (its process has ended) and a foreign file.
+  const pid_t killed = fork();
+  if (killed == 0) _exit(0);
+  waitpid(killed, nullptr, 0);
+  const std::string temporary = ".0000009999.tmp" + std::to_string(killed) + ".ckpt";
+  std::ofstream(checkpoint_directory(run) / temporary) << "half";
   std::ofstream(checkpoint_directory(run) / "notes.txt") << "mine";
   EXPECT_EQ(checkpoint_path(run, 40).filename(), "0000000040.ckpt");
   prune_checkpoints(run, 3);
@@ -164,7 +170,7 @@ TEST(CheckpointDirectory, KeepsTheNewestAndPicksTheNewestReadable) {
   ASSERT_EQ(files.size(), 3u);
   EXPECT_EQ(files[0].filename(), "0000002000.ckpt");
   EXPECT_EQ(files[2].filename(), "0000000040.ckpt");
-  EXPECT_FALSE(std::filesystem::exists(checkpoint_directory(run) / ".0000009999.tmp12345.ckpt"));
+  EXPECT_FALSE(std::filesystem::exists(checkpoint_directory(run) / temporary));
   EXPECT_TRUE(std::filesystem::exists(checkpoint_directory(run) / "notes.txt"));
 
   // The newest one damaged: the next one is taken and the skip is reported with its reason.

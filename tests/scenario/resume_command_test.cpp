@@ -186,6 +186,9 @@ TEST(ResumeCommand, SigkillLosesNothingBeyondTheLastCheckpoint) {
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed: " << read_text(log);
   EXPECT_FALSE(fs::exists(dir / "summary.json"));
+  // What a kill in the middle of a frame's write leaves (the kill above lands there by chance).
+  const std::string half_frame = ".particles_000009.tmp" + std::to_string(pid) + ".vtp";
+  std::ofstream(dir / half_frame) << "<?xml";
   // A new run into the directory would throw the checkpoints away: refused.
   EXPECT_EQ(run_mesosph("run " + kCase + " --out " + dir.string(), dir.string() + ".again.log"), 2);
   EXPECT_NE(read_text(dir.string() + ".again.log").find("holds an unfinished run"),
@@ -193,6 +196,9 @@ TEST(ResumeCommand, SigkillLosesNothingBeyondTheLastCheckpoint) {
       << read_text(dir.string() + ".again.log");
   ASSERT_EQ(
       run_mesosph("run --resume " + dir.string() + " --threads 1", dir.string() + ".resume.log"), 0)
+      << read_text(dir.string() + ".resume.log");
+  EXPECT_NE(read_text(dir.string() + ".resume.log").find("removed " + (dir / half_frame).string()),
+            std::string::npos)
       << read_text(dir.string() + ".resume.log");
   expect_same_outputs(whole, dir);
   // Every 0.02 s over 0.11 s: five checkpoints written by the two runs, two kept.
