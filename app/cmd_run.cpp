@@ -198,8 +198,10 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
                  ")");
   }
   // What a run killed in the middle of a write left in DIR goes before anything is written.
-  for (const auto& file : scenario::remove_abandoned_temporaries(out))
-    console.line("removed " + file.string() + ", a file a killed run had half written");
+  // Only the directories a run writes: DIR may be a user's own directory with more in it.
+  for (const auto& dir : {out, out / "meso", scenario::checkpoint_directory(out)})
+    for (const auto& file : scenario::remove_abandoned_temporaries(dir))
+      console.line("removed " + file.string() + ", a file a killed run had half written");
   auto built = scenario::build_scene<Dim>(config);
   if (!resume) {
     std::snprintf(

@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "solver/scenario/atomic_write.hpp"
 #include "viz/frame_renderer.hpp"
 #include "viz/input_error.hpp"
 #include "viz/particle_series.hpp"
@@ -78,6 +79,7 @@ FrameSummary render_frames(const FrameOptions& options) {
     if (error)
       throw std::runtime_error("cannot create " + (options.dir / "frames").string() + ": " +
                                error.message());
+    scenario::remove_abandoned_temporaries(options.dir / "frames");  // a killed render's
   }
   FrameRenderer renderer(style, scene);
   const auto draw = [&](std::size_t index) {

@@ -134,11 +134,11 @@ std::vector<std::filesystem::path> remove_abandoned_temporaries(const std::files
   // Collected first: removing entries while iterating a directory may skip some.
   std::vector<std::filesystem::path> abandoned;
   std::error_code error;
-  for (auto it = std::filesystem::recursive_directory_iterator(dir, error);
-       !error && it != std::filesystem::recursive_directory_iterator(); it.increment(error)) {
-    if (!it->is_regular_file(error)) continue;
-    const auto writer = writer_of(it->path());
-    if (writer && *writer != getpid() && process_is_gone(*writer)) abandoned.push_back(it->path());
+  for (const auto& entry : std::filesystem::directory_iterator(dir, error)) {
+    if (!entry.is_regular_file(error)) continue;
+    const auto writer = writer_of(entry.path());
+    if (writer && *writer != getpid() && process_is_gone(*writer))
+      abandoned.push_back(entry.path());
   }
   std::vector<std::filesystem::path> removed;
   for (const auto& file : abandoned)

@@ -25,9 +25,9 @@ void write_file_durably(const std::filesystem::path& file, const std::string& co
 void write_file_durably(const std::filesystem::path& file,
                         const std::vector<std::string_view>& pieces);
 
-// The temporaries of writers that are gone (killed by SIGKILL, or the machine went down), in
-// `dir` and the directories below it, removed; those of a process still running are left alone.
-// Returns the removed files, in directory order.
+// The temporaries in `dir` (not below it) of writers that are gone (killed by SIGKILL, or the
+// machine went down), removed; those of a process still running are left alone. Returns the
+// removed files, in directory order.
 std::vector<std::filesystem::path> remove_abandoned_temporaries(const std::filesystem::path& dir);
 
 }  // namespace mesosph::scenario

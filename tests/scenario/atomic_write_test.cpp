@@ -55,21 +55,20 @@ TEST(AtomicWrite, AFailedWriteLeavesTheOldFileAndNoTemporary) {
 
 TEST(AtomicWrite, TheTemporariesOfEndedWritersAreRemovedAndNothingElse) {
   const auto dir = fresh_directory("mesosph_abandoned_temporaries");
-  fs::create_directories(dir / "meso");
+  fs::create_directories(dir / "frames");
   const std::string gone = std::to_string(ended_process());
   const std::string running = std::to_string(getppid());
-  const std::vector<std::string> abandoned = {
-      "." + std::string("particles_000002.tmp") + gone + ".vtp", "meso/.A.tmp" + gone + ".csv",
-      ".log.tmp" + gone};
+  const std::vector<std::string> abandoned = {".particles_000002.tmp" + gone + ".vtp",
+                                              ".A.tmp" + gone + ".csv", ".log.tmp" + gone};
   const std::vector<std::string> kept = {
       "particles_000002.vtp",                                       // a finished file
       ".particles_000003.tmp" + running + ".vtp",                   // a writer still running
       ".particles_000004.tmp" + std::to_string(getpid()) + ".vtp",  // this process's own
-      ".tmpnotes",
-      ".notes.tmpx.txt",
-      "notes.tmp" + gone + ".txt",  // not temporaries' names
-      ".a.tmp" + gone + ".b.c"};
+      // not temporaries' names
+      ".tmpnotes", ".notes.tmpx.txt", "notes.tmp" + gone + ".txt", ".a.tmp" + gone + ".b.c"};
   for (const auto& name : abandoned) std::ofstream(dir / name) << "half";
+  // Below the directory: left to the call for that directory.
+  std::ofstream(dir / "frames" / (".frame_0001.tmp" + gone + ".png")) << "half";
   for (const auto& name : kept) std::ofstream(dir / name) << "mine";
 
   auto removed = remove_abandoned_temporaries(dir);
@@ -80,6 +79,8 @@ TEST(AtomicWrite, TheTemporariesOfEndedWritersAreRemovedAndNothingElse) {
   EXPECT_EQ(removed, expected);
   for (const auto& name : abandoned) EXPECT_FALSE(fs::exists(dir / name)) << name;
   for (const auto& name : kept) EXPECT_TRUE(fs::exists(dir / name)) << name;
+  EXPECT_TRUE(fs::exists(dir / "frames" / (".frame_0001.tmp" + gone + ".png")));
+  EXPECT_EQ(remove_abandoned_temporaries(dir / "frames").size(), 1u);
   fs::remove_all(dir);
 }
 
