@@ -21,6 +21,7 @@
 #include "solver/scenario/case_config.hpp"
 #include "solver/scenario/case_error.hpp"
 #include "solver/scenario/case_run.hpp"
+#include "solver/scenario/column_lattice.hpp"
 #include "solver/scenario/scene_builder.hpp"
 #ifdef MESOSPH_HAVE_VIZ
 #include "viz/power_laws.hpp"
@@ -196,8 +197,9 @@ void run(const BenchCasesOptions& o) {
       CaseRow row;
       row.name = c.name;
       row.dimension = c.dimension;
-      row.aspect_ratio = c.geometry.column_height / c.geometry.column_length;
-      row.end_t_norm = c.end_time / std::sqrt(c.geometry.column_height / c.gravity);
+      const scenario::ColumnLattice column = scenario::column_lattice(c, c.dimension);
+      row.aspect_ratio = column.height / column.length;
+      row.end_t_norm = c.end_time / std::sqrt(column.height / c.gravity);
 #ifdef MESOSPH_HAVE_VIZ
       row.lube_L = law_at("L", row.aspect_ratio);
       row.lube_H = law_at("H", row.aspect_ratio);

@@ -25,6 +25,7 @@
 #include "solver/scenario/checkpoint_directory.hpp"
 #include "solver/scenario/checkpoint_error.hpp"
 #include "solver/scenario/checkpoint_state.hpp"
+#include "solver/scenario/column_lattice.hpp"
 #include "solver/scenario/json_writer.hpp"
 #include "solver/scenario/meso_probes.hpp"
 #include "solver/scenario/scene_description.hpp"
@@ -211,6 +212,17 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
         built.scene.wall_particles.size(), config.sph.spacing, built.scene.material->name().c_str(),
         threads);
     console.line(buf);
+    const scenario::ColumnLattice column = scenario::column_lattice(config, Dim);
+    if (config.kind == scenario::CaseKind::column &&
+        !column.fills(config.geometry, config.sph.spacing)) {
+      std::snprintf(buf, sizeof buf,
+                    "note: %d x %d particles of %.4g m make the column %.4g m long and %.4g m "
+                    "high, not the case's %.4g x %.4g m; [L], [H] and [t] are measured on the "
+                    "column as built",
+                    column.nx, column.ny, config.sph.spacing, column.length, column.height,
+                    config.geometry.column_length, config.geometry.column_height);
+      console.line(buf);
+    }
   }
   const auto* rve = dynamic_cast<const material::RveMaterial*>(built.scene.material.get());
   if (rve && !resume) {

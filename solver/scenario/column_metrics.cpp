@@ -6,6 +6,8 @@
 #include <numbers>
 #include <vector>
 
+#include "solver/scenario/column_lattice.hpp"
+
 namespace mesosph::scenario {
 
 template <int Dim>
@@ -13,9 +15,11 @@ ColumnMetrics measure_column(const CaseConfig& config, const sph::ParticleSet<Di
   ColumnMetrics m;
   const auto& g = config.geometry;
   const double half = 0.5 * config.sph.spacing;
-  const double li = g.column_length;
+  // Normalised by the column as built (column_lattice.hpp).
+  const ColumnLattice column = column_lattice(config, Dim);
+  const double li = column.length;
   m.t = t;
-  m.t_norm = t / std::sqrt(g.column_height / config.gravity);
+  m.t_norm = t / std::sqrt(column.height / config.gravity);
   double front = -1e300, top = -1e300, back_top = 0.0, kinetic = 0.0;
   double mean_dx = 0.0, mean_v = 0.0;
   const std::size_t n = p.size();
@@ -36,7 +40,7 @@ ColumnMetrics measure_column(const CaseConfig& config, const sph::ParticleSet<Di
   if (config.kind == CaseKind::dam_break) {
     m.T = t * std::sqrt(2.0 * config.gravity / li);
     m.Z = (front - g.column_offset) / li;
-    m.eta = back_top / g.column_height;
+    m.eta = back_top / column.height;
   }
   if (n > 0) {
     m.block_displacement = mean_dx / static_cast<double>(n);

@@ -10,6 +10,7 @@
 #include "solver/material/rve_material.hpp"
 #include "solver/material/tait_fluid.hpp"
 #include "solver/scenario/case_error.hpp"
+#include "solver/scenario/column_lattice.hpp"
 
 namespace mesosph::scenario {
 
@@ -101,11 +102,10 @@ BuiltScene<Dim> build_scene(const CaseConfig& config) {
   scene.gravity[1] = -config.gravity * std::cos(tilt);
 
   // Material lattice: cell-centred, so the column faces lie exactly at the walls.
-  const int nx = std::max(1, static_cast<int>(std::lround(g.column_length / dx)));
-  const int ny = std::max(1, static_cast<int>(std::lround(g.column_height / dx)));
-  const int nz = Dim == 3 ? std::max(1, static_cast<int>(std::lround(g.column_width / dx))) : 1;
-  const double height = ny * dx;
-  const double width = Dim == 3 ? nz * dx : 0.0;
+  const ColumnLattice lattice = column_lattice(config, Dim);
+  const int nx = lattice.nx, ny = lattice.ny, nz = lattice.nz;
+  const double height = lattice.height;
+  const double width = lattice.width;
   auto& p = scene.particles;
   p.resize(static_cast<std::size_t>(nx) * ny * nz);
   built.lateral_ratio = lateral_ratio(config);
@@ -181,7 +181,7 @@ BuiltScene<Dim> build_scene(const CaseConfig& config) {
     fill_wall_box(scene, w, vec(g.tank_length, 0, 0), vec(g.tank_length + t, top, width), dx);
   }
   if (g.gate != GateMode::none) {
-    const double x0 = g.column_offset + nx * dx;
+    const double x0 = g.column_offset + lattice.length;
     built.gate_wall =
         add_wall(scene, "gate", vec(-1, 0, 0), vec(x0, 0, 0), sph::WallFriction::frictionless, 0.0);
     fill_wall_box(scene, built.gate_wall, vec(x0, 0, 0), vec(x0 + t, height + t, width), dx);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "solver/scenario/column_lattice.hpp"
 #include "solver/scenario/json_writer.hpp"
 
 namespace mesosph::scenario {
@@ -56,12 +57,13 @@ std::string scene_description_json(const CaseConfig& config, const BuiltScene<Di
     o.add("velocity", as3<Dim>(velocity)).add("removed", removed);
     walls.push_back(o);
   }
+  const ColumnLattice column = column_lattice(config, Dim);
   JsonObject j;
   j.add("case", config.name)
       .add("dimension", Dim)
-      .add("column_length_m", config.geometry.column_length)
-      .add("column_height_m", config.geometry.column_height)
-      .add("column_width_m", Dim == 3 ? config.geometry.column_width : 0.0)
+      .add("column_length_m", column.length)
+      .add("column_height_m", column.height)
+      .add("column_width_m", column.width)
       .add("gravity_m_s2", config.gravity)
       .add("spacing_m", config.sph.spacing)
       .add("domain_min", as3<Dim>(scene.domain_min))
