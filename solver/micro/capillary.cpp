@@ -82,12 +82,46 @@ CapillarySplit split_capillary_water(double water_volume_star, double alpha, Cap
 CapillaryModel::CapillaryModel(const MicroParameters& parameters)
     : water_volume_star_(mesostructure_water_volume_star(parameters.water_content)),
       force_unit_(water_surface_tension / parameters.grain_radius_m),
-      fit_(parameters.capillary_fit) {}
+      fit_(parameters.capillary_fit),
+      even_volume_star_(water_volume_star_ / 12.0),
+      even_angle_deg_(half_filling_angle_deg(even_volume_star_)),
+      cos_even_angle_(std::cos(even_angle_deg_ * deg)) {}
+
+double CapillaryModel::force_star(double v) const {
+  return capillary_force_star(
+      fit_ == CapillaryFit::clamp_at_minimum ? std::min(v, capillary_force_fit_limit()) : v);
+}
 
 CapillaryModel::Forces CapillaryModel::bridge_forces(double alpha_mean) const {
   const CapillarySplit split = split_capillary_water(water_volume_star_, alpha_mean, fit_);
   return {split.inclined_force_star * force_unit_, split.vertical_force_star * force_unit_,
-          std::cbrt(split.inclined_volume_star), std::cbrt(split.vertical_volume_star)};
+          split.inclined_volume_star, split.vertical_volume_star};
+}
+
+CapillaryModel::Forces CapillaryModel::bridge_forces(double sin_a, double cos_a, double sin_b,
+                                                     double cos_b) const {
+  if (!(water_volume_star_ > 0.0)) return {};
+  // alpha1 + alpha2 as a rotation (the pairs are unit only to first order: normalise).
+  const double norm = std::sqrt((sin_a * sin_a + cos_a * cos_a) * (sin_b * sin_b + cos_b * cos_b));
+  const double cos_sum = (cos_a * cos_b - sin_a * sin_b) / norm;
+  const double sin_sum = (sin_a * cos_b + cos_a * sin_b) / norm;
+  const double alpha_mean = 0.5 * std::atan2(sin_sum, cos_sum);  // Eq. 30
+  // Eq. 33, first: the inclined bridges' angle stays below acos(sqrt((1 + cos^2 alpha) / 2)),
+  // with cos^2 alpha = (1 + cos(alpha1 + alpha2)) / 2. acos decreases, so compare cosines.
+  const double cos_inclined_limit = std::sqrt(0.5 * (1.0 + 0.5 * (1.0 + cos_sum)));
+  double inclined = even_volume_star_, vertical = even_volume_star_;
+  double beta_inclined_deg = even_angle_deg_;
+  if (cos_even_angle_ < cos_inclined_limit) {
+    beta_inclined_deg = std::acos(cos_inclined_limit) / deg;
+    inclined = bridge_volume_for_angle_deg(beta_inclined_deg);
+    vertical = (water_volume_star_ - 8.0 * inclined) / 4.0;
+  }
+  // Eq. 33, second as the geometry requires (beta_v < pi - alpha - beta_i), on the volume.
+  const double vertical_limit =
+      bridge_volume_for_angle_deg(180.0 - alpha_mean / deg - beta_inclined_deg);
+  vertical = std::min(vertical, vertical_limit);
+  return {force_star(inclined) * force_unit_, force_star(vertical) * force_unit_, inclined,
+          vertical};
 }
 
 }  // namespace mesosph::micro

@@ -45,15 +45,31 @@ class CapillaryModel {
   explicit CapillaryModel(const MicroParameters& parameters);
   struct Forces {
     double inclined = 0.0, vertical = 0.0;                          // Pa r^2
-    double inclined_rupture_gap = 0.0, vertical_rupture_gap = 0.0;  // r: V*^(1/3)
+    double inclined_volume_star = 0.0, vertical_volume_star = 0.0;  // V* of each bridge
   };
+  // From the mean opening angle alpha = (alpha1 + alpha2) / 2 (Eq. 30), through
+  // split_capillary_water: the reference.
   Forces bridge_forces(double alpha_mean) const;
+  // The same forces from the two hexagons' opening angles as (sin, cos), as the stress update
+  // needs them once per meso-structure. Equal to the reference up to rounding: the coalescence
+  // tests of Eq. 33 compare cosines and volumes instead of angles, so one atan2, one acos and
+  // two pow remain of the reference's atan2 pair, cos, acos and five pow.
+  Forces bridge_forces(double sin_a, double cos_a, double sin_b, double cos_b) const;
+  // A bridge holds while the gap d - 2r of its contact stays below the rupture distance
+  // V*^(1/3) (Lian et al. 1993, zero contact angle), tested as gap^3 <= V* without a cbrt.
+  static bool holds(double gap, double volume_star) {
+    return gap <= 0.0 || gap * gap * gap <= volume_star;
+  }
   double water_volume_star() const { return water_volume_star_; }
 
  private:
+  double force_star(double volume_star) const;
+
   double water_volume_star_ = 0.0;
   double force_unit_ = 0.0;  // gamma / r (Pa)
   CapillaryFit fit_ = CapillaryFit::clamp_at_minimum;
+  // The energy minimum V_i* = V_v* = V_w*/12 and its half-filling angle (Eqs. 27, 32).
+  double even_volume_star_ = 0.0, even_angle_deg_ = 0.0, cos_even_angle_ = 1.0;
 };
 
 }  // namespace mesosph::micro

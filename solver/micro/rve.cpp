@@ -261,20 +261,20 @@ void RveModel::add_capillary_virial(const RveState& state, MesoSums& sums) const
   // Eq. 34: attractive bridge forces N^cap = -F_c (compression-positive) added to the normal
   // forces in Love-Weber only. Which bridges count: CapillaryBridges.
   const bool until_rupture = parameters_.capillary_bridges == CapillaryBridges::until_rupture;
+  std::array<double, 6> bridges{};
   for (int m = 0; m < state.count; ++m) {
     const MesoVirial v = mesostructure_virial(state.fields.data(), m, constants_);
     const double sa = state.value(MesoField::a_sin_alpha, m);
     const double ca = state.value(MesoField::a_cos_alpha, m);
     const double sb = state.value(MesoField::b_sin_alpha, m);
     const double cb = state.value(MesoField::b_cos_alpha, m);
-    const double alpha_mean = 0.5 * (std::atan2(sa, ca) + std::atan2(sb, cb));  // Eq. 30
-    const CapillaryModel::Forces f = capillary_->bridge_forces(alpha_mean);
+    const CapillaryModel::Forces f = capillary_->bridge_forces(sa, ca, sb, cb);
     // Per hexagon: factor of its inclined and of its vertical bridges.
     const auto bridged = [&](const HexagonForces& h, double weight, double& inclined,
                              double& vertical) {
       if (until_rupture) {
-        inclined = h.d_inclined - 2.0 <= f.inclined_rupture_gap ? 1.0 : 0.0;
-        vertical = h.d_vertical - 2.0 <= f.vertical_rupture_gap ? 1.0 : 0.0;
+        inclined = CapillaryModel::holds(h.d_inclined - 2.0, f.inclined_volume_star) ? 1.0 : 0.0;
+        vertical = CapillaryModel::holds(h.d_vertical - 2.0, f.vertical_volume_star) ? 1.0 : 0.0;
       } else {
         inclined = vertical = weight;
       }
@@ -289,13 +289,16 @@ void RveModel::add_capillary_virial(const RveState& state, MesoSums& sums) const
         4.0 * ib * inclined * v.b.d_inclined * cb * cb + 2.0 * vb * vertical * v.b.d_vertical;
     const double tt = 4.0 * ia * inclined * v.a.d_inclined * sa * sa;
     const double ww = 4.0 * ib * inclined * v.b.d_inclined * sb * sb;
-    const Frame& frame = orientations_->frame(m);
-    const Eigen::Matrix3d local = nn * frame.n * frame.n.transpose() +
-                                  tt * frame.t * frame.t.transpose() +
-                                  ww * frame.w * frame.w.transpose();
-    const std::array<double, 6> add = to_voigt(local);
-    for (std::size_t c = 0; c < 6; ++c) sums.virial[c] += orientations_->weight(m) * add[c];
+    // Eq. 17's rotation to the global frame with the set's frame products, as the kernel does.
+    const double w = orientations_->weight(m);
+    for (int c = 0; c < 6; ++c) {
+      bridges[c] +=
+          w * (nn * orientations_->product(0, c)[m] + tt * orientations_->product(1, c)[m] +
+               ww * orientations_->product(2, c)[m]);
+    }
   }
+  // The products hold 2 e_i e_j off the diagonal.
+  for (std::size_t c = 0; c < 6; ++c) sums.virial[c] += (c < 3 ? 1.0 : 0.5) * bridges[c];
 }
 
 void RveModel::refresh(RveState& state) const {
@@ -388,7 +391,7 @@ MesoSummary RveModel::summarise(const RveState& state) const {
           capillary_->bridge_forces(0.5 * (p.alpha_a + p.alpha_b));
       const double gap = -std::min(state.value(MesoField::a_overlap_inclined, m),
                                    state.value(MesoField::b_overlap_inclined, m));
-      if (gap <= bridges.inclined_rupture_gap) summary.bridged += w;
+      if (CapillaryModel::holds(gap, bridges.inclined_volume_star)) summary.bridged += w;
     }
   }
   return summary;

@@ -67,6 +67,55 @@ TEST(CapillarySplit, LowWaterContentKeepsTheEnergyMinimum) {
   EXPECT_DOUBLE_EQ(split.vertical_volume_star, water / 12.0);
 }
 
+// The stress update's evaluation from the hexagons' (sin, cos) against the reference split, over
+// every branch of Eq. 33: neither limit, the inclined limit, and both.
+TEST(CapillaryModelForces, FromTheHexagonAnglesEqualTheReferenceSplit) {
+  int neither = 0, inclined_only = 0, both = 0;
+  double worst = 0.0;
+  for (const double water_content : {0.001, 0.03, 0.10, 0.30}) {
+    for (const CapillaryFit fit : {CapillaryFit::clamp_at_minimum, CapillaryFit::raw_polynomial}) {
+      MicroParameters parameters;
+      parameters.water_content = water_content;
+      parameters.capillary_fit = fit;
+      const CapillaryModel model(parameters);
+      for (double a_deg = 30.0; a_deg <= 80.0; a_deg += 1.7) {
+        for (double b_deg = 30.0; b_deg <= 80.0; b_deg += 2.3) {
+          const double a = a_deg * pi / 180.0, b = b_deg * pi / 180.0;
+          const CapillarySplit split =
+              split_capillary_water(model.water_volume_star(), 0.5 * (a + b), fit);
+          (split.vertical_limited ? both : split.inclined_limited ? inclined_only : neither)++;
+          const CapillaryModel::Forces reference = model.bridge_forces(0.5 * (a + b));
+          // The kernel's (sin, cos) are unit to first order only: scale them off the circle.
+          const CapillaryModel::Forces fast = model.bridge_forces(
+              1.000001 * std::sin(a), 1.000001 * std::cos(a), std::sin(b), std::cos(b));
+          const auto relative = [](double x, double y) {
+            return std::abs(x - y) / std::max(std::abs(y), 1e-300);
+          };
+          worst = std::max({worst, relative(fast.inclined, reference.inclined),
+                            relative(fast.vertical, reference.vertical),
+                            relative(fast.inclined_volume_star, reference.inclined_volume_star),
+                            relative(fast.vertical_volume_star, reference.vertical_volume_star)});
+        }
+      }
+    }
+  }
+  std::printf("%d + %d + %d angle pairs (neither limit, inclined, both): largest difference %.2e\n",
+              neither, inclined_only, both, worst);
+  EXPECT_GT(neither, 0);
+  EXPECT_GT(inclined_only, 0);
+  EXPECT_GT(both, 0);
+  EXPECT_LT(worst, 1e-12);
+}
+
+TEST(CapillaryModelForces, ABridgeHoldsUpToItsRuptureDistance) {
+  // Rupture at V*^(1/3): V* = 0.125 breaks beyond a gap of 0.5 r; overlaps always hold.
+  EXPECT_TRUE(CapillaryModel::holds(-0.3, 0.125));
+  EXPECT_TRUE(CapillaryModel::holds(0.0, 0.0));
+  EXPECT_TRUE(CapillaryModel::holds(0.4999, 0.125));
+  EXPECT_FALSE(CapillaryModel::holds(0.5001, 0.125));
+  EXPECT_FALSE(CapillaryModel::holds(1e-6, 0.0));
+}
+
 TEST(CapillaryRve, DryModelComputesNothingCapillary) {
   const RveModel model(MicroParameters{},
                        std::make_shared<const OrientationSet>(OrientationSet::quadrature(50, 1)));
