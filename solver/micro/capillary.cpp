@@ -10,6 +10,8 @@ constexpr double pi = std::numbers::pi;
 constexpr double deg = pi / 180.0;
 constexpr double filling_coefficient_deg = 68.0;  // Eq. 27
 constexpr double filling_exponent = 0.293;        // Eq. 27
+// Keeps the skip of Eq. 33's vertical limit clear of the rounding at its threshold.
+constexpr double free_threshold_margin = 1e-9;
 
 double force_fit_derivative(double v) {
   return ((4.0 * 0.701 * v - 3.0 * 3.167) * v + 2.0 * 5.150) * v - 4.290;
@@ -85,7 +87,35 @@ CapillaryModel::CapillaryModel(const MicroParameters& parameters)
       fit_(parameters.capillary_fit),
       even_volume_star_(water_volume_star_ / 12.0),
       even_angle_deg_(half_filling_angle_deg(even_volume_star_)),
-      cos_even_angle_(std::cos(even_angle_deg_ * deg)) {}
+      cos_even_angle_(std::cos(even_angle_deg_ * deg)) {
+  // Thresholds on cos(alpha1 + alpha2) above which Eq. 33's vertical limit cannot bind, so that
+  // bridge_forces skips it. With alpha1 + alpha2 in [0, pi], alpha = acos(cos_sum) / 2 and the
+  // inclined limit beta_i = acos(sqrt((3 + cos_sum) / 4)) both fall as cos_sum grows.
+  // Not limited: beta_i = beta_v = the energy minimum's angle, so alpha <= 180 - 2 beta.
+  const double free_alpha_deg = 180.0 - 2.0 * even_angle_deg_;
+  vertical_free_above_even_ = free_alpha_deg >= 90.0 ? -1.0
+                              : free_alpha_deg <= 0.0
+                                  ? 2.0
+                                  : std::cos(2.0 * free_alpha_deg * deg) + free_threshold_margin;
+  // Inclined bridges limited: beta_v is at most that of all the water in four bridges.
+  const double beta_vertical_bound_deg = half_filling_angle_deg(water_volume_star_ / 4.0);
+  const auto excess = [&](double cos_sum) {
+    return 0.5 * std::acos(cos_sum) / deg + std::acos(std::sqrt(0.25 * (3.0 + cos_sum))) / deg +
+           beta_vertical_bound_deg - 180.0;
+  };
+  if (excess(-1.0) <= 0.0) {
+    vertical_free_above_limited_ = -1.0;
+  } else if (excess(1.0) > 0.0) {
+    vertical_free_above_limited_ = 2.0;
+  } else {
+    double low = -1.0, high = 1.0;  // excess(low) > 0 >= excess(high)
+    for (int i = 0; i < 200 && high - low > 1e-15; ++i) {
+      const double mid = 0.5 * (low + high);
+      (excess(mid) > 0.0 ? low : high) = mid;
+    }
+    vertical_free_above_limited_ = high + free_threshold_margin;
+  }
+}
 
 double CapillaryModel::force_star(double v) const {
   return capillary_force_star(
@@ -105,21 +135,27 @@ CapillaryModel::Forces CapillaryModel::bridge_forces(double sin_a, double cos_a,
   const double norm = std::sqrt((sin_a * sin_a + cos_a * cos_a) * (sin_b * sin_b + cos_b * cos_b));
   const double cos_sum = (cos_a * cos_b - sin_a * sin_b) / norm;
   const double sin_sum = (sin_a * cos_b + cos_a * sin_b) / norm;
-  const double alpha_mean = 0.5 * std::atan2(sin_sum, cos_sum);  // Eq. 30
   // Eq. 33, first: the inclined bridges' angle stays below acos(sqrt((1 + cos^2 alpha) / 2)),
   // with cos^2 alpha = (1 + cos(alpha1 + alpha2)) / 2. acos decreases, so compare cosines.
   const double cos_inclined_limit = std::sqrt(0.5 * (1.0 + 0.5 * (1.0 + cos_sum)));
   double inclined = even_volume_star_, vertical = even_volume_star_;
   double beta_inclined_deg = even_angle_deg_;
-  if (cos_even_angle_ < cos_inclined_limit) {
+  const bool inclined_limited = cos_even_angle_ < cos_inclined_limit;
+  if (inclined_limited) {
     beta_inclined_deg = std::acos(cos_inclined_limit) / deg;
     inclined = bridge_volume_for_angle_deg(beta_inclined_deg);
     vertical = (water_volume_star_ - 8.0 * inclined) / 4.0;
   }
-  // Eq. 33, second as the geometry requires (beta_v < pi - alpha - beta_i), on the volume.
-  const double vertical_limit =
-      bridge_volume_for_angle_deg(180.0 - alpha_mean / deg - beta_inclined_deg);
-  vertical = std::min(vertical, vertical_limit);
+  // Eq. 33, second as the geometry requires (beta_v < pi - alpha - beta_i), on the volume;
+  // skipped where the constructor's bound shows it cannot bind.
+  const double free_above =
+      inclined_limited ? vertical_free_above_limited_ : vertical_free_above_even_;
+  if (!(sin_sum >= 0.0 && cos_sum > free_above)) {
+    const double alpha_mean = 0.5 * std::atan2(sin_sum, cos_sum);  // Eq. 30
+    const double vertical_limit =
+        bridge_volume_for_angle_deg(180.0 - alpha_mean / deg - beta_inclined_deg);
+    vertical = std::min(vertical, vertical_limit);
+  }
   return {force_star(inclined) * force_unit_, force_star(vertical) * force_unit_, inclined,
           vertical};
 }

@@ -52,8 +52,10 @@ class CapillaryModel {
   Forces bridge_forces(double alpha_mean) const;
   // The same forces from the two hexagons' opening angles as (sin, cos), as the stress update
   // needs them once per meso-structure. Equal to the reference up to rounding: the coalescence
-  // tests of Eq. 33 compare cosines and volumes instead of angles, so one atan2, one acos and
-  // two pow remain of the reference's atan2 pair, cos, acos and five pow.
+  // tests of Eq. 33 compare cosines and volumes instead of angles, and the vertical limit is
+  // evaluated only where a bound shows it may bind, so one acos and one pow remain at most
+  // angles (one atan2 and one pow more where it may bind) of the reference's atan2 pair, cos,
+  // acos and five pow.
   Forces bridge_forces(double sin_a, double cos_a, double sin_b, double cos_b) const;
   // A bridge holds while the gap d - 2r of its contact stays below the rupture distance
   // V*^(1/3) (Lian et al. 1993, zero contact angle), tested as gap^3 <= V* without a cbrt.
@@ -70,6 +72,9 @@ class CapillaryModel {
   CapillaryFit fit_ = CapillaryFit::clamp_at_minimum;
   // The energy minimum V_i* = V_v* = V_w*/12 and its half-filling angle (Eqs. 27, 32).
   double even_volume_star_ = 0.0, even_angle_deg_ = 0.0, cos_even_angle_ = 1.0;
+  // cos(alpha1 + alpha2) above which the vertical bridges cannot reach Eq. 33's limit, with the
+  // inclined bridges at the energy minimum and at their own limit (-1: always, 2: never).
+  double vertical_free_above_even_ = 2.0, vertical_free_above_limited_ = 2.0;
 };
 
 }  // namespace mesosph::micro
