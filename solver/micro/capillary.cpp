@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "solver/micro/vector_math.hpp"
+
 namespace mesosph::micro {
 namespace {
 constexpr double pi = std::numbers::pi;
@@ -87,7 +89,8 @@ CapillaryModel::CapillaryModel(const MicroParameters& parameters)
       fit_(parameters.capillary_fit),
       even_volume_star_(water_volume_star_ / 12.0),
       even_angle_deg_(half_filling_angle_deg(even_volume_star_)),
-      cos_even_angle_(std::cos(even_angle_deg_ * deg)) {
+      cos_even_angle_(std::cos(even_angle_deg_ * deg)),
+      fit_limit_(capillary_force_fit_limit()) {
   // Thresholds on cos(alpha1 + alpha2) above which Eq. 33's vertical limit cannot bind, so that
   // bridge_forces skips it. With alpha1 + alpha2 in [0, pi], alpha = acos(cos_sum) / 2 and the
   // inclined limit beta_i = acos(sqrt((3 + cos_sum) / 4)) both fall as cos_sum grows.
@@ -118,8 +121,7 @@ CapillaryModel::CapillaryModel(const MicroParameters& parameters)
 }
 
 double CapillaryModel::force_star(double v) const {
-  return capillary_force_star(
-      fit_ == CapillaryFit::clamp_at_minimum ? std::min(v, capillary_force_fit_limit()) : v);
+  return capillary_force_star(fit_ == CapillaryFit::clamp_at_minimum ? std::min(v, fit_limit_) : v);
 }
 
 CapillaryModel::Forces CapillaryModel::bridge_forces(double alpha_mean) const {
@@ -130,34 +132,69 @@ CapillaryModel::Forces CapillaryModel::bridge_forces(double alpha_mean) const {
 
 CapillaryModel::Forces CapillaryModel::bridge_forces(double sin_a, double cos_a, double sin_b,
                                                      double cos_b) const {
-  if (!(water_volume_star_ > 0.0)) return {};
-  // alpha1 + alpha2 as a rotation (the pairs are unit only to first order: normalise).
-  const double norm = std::sqrt((sin_a * sin_a + cos_a * cos_a) * (sin_b * sin_b + cos_b * cos_b));
-  const double cos_sum = (cos_a * cos_b - sin_a * sin_b) / norm;
-  const double sin_sum = (sin_a * cos_b + cos_a * sin_b) / norm;
-  // Eq. 33, first: the inclined bridges' angle stays below acos(sqrt((1 + cos^2 alpha) / 2)),
-  // with cos^2 alpha = (1 + cos(alpha1 + alpha2)) / 2. acos decreases, so compare cosines.
-  const double cos_inclined_limit = std::sqrt(0.5 * (1.0 + 0.5 * (1.0 + cos_sum)));
-  double inclined = even_volume_star_, vertical = even_volume_star_;
-  double beta_inclined_deg = even_angle_deg_;
-  const bool inclined_limited = cos_even_angle_ < cos_inclined_limit;
-  if (inclined_limited) {
-    beta_inclined_deg = std::acos(cos_inclined_limit) / deg;
-    inclined = bridge_volume_for_angle_deg(beta_inclined_deg);
-    vertical = (water_volume_star_ - 8.0 * inclined) / 4.0;
+  double sa[simd_width_doubles], ca[simd_width_doubles], sb[simd_width_doubles],
+      cb[simd_width_doubles];
+  for (int i = 0; i < simd_width_doubles; ++i)
+    sa[i] = sin_a, ca[i] = cos_a, sb[i] = sin_b, cb[i] = cos_b;
+  ForceBlock block;
+  bridge_forces(sa, ca, sb, cb, block);
+  return {block.inclined[0], block.vertical[0], block.inclined_volume_star[0],
+          block.vertical_volume_star[0]};
+}
+
+void CapillaryModel::bridge_forces(const double* sin_a, const double* cos_a, const double* sin_b,
+                                   const double* cos_b, ForceBlock& out) const {
+  constexpr int n = simd_width_doubles;
+  if (!(water_volume_star_ > 0.0)) {
+    for (int i = 0; i < n; ++i) {
+      out.inclined[i] = out.vertical[i] = out.inclined_volume_star[i] =
+          out.vertical_volume_star[i] = 0.0;
+    }
+    return;
   }
-  // Eq. 33, second as the geometry requires (beta_v < pi - alpha - beta_i), on the volume;
-  // skipped where the constructor's bound shows it cannot bind.
-  const double free_above =
-      inclined_limited ? vertical_free_above_limited_ : vertical_free_above_even_;
-  if (!(sin_sum >= 0.0 && cos_sum > free_above)) {
-    const double alpha_mean = 0.5 * std::atan2(sin_sum, cos_sum);  // Eq. 30
-    const double vertical_limit =
-        bridge_volume_for_angle_deg(180.0 - alpha_mean / deg - beta_inclined_deg);
-    vertical = std::min(vertical, vertical_limit);
+  alignas(simd_alignment) double cos_sum[n], sin_sum[n], cos_limit[n], limit[n], base[n],
+      limited_volume[n];
+  for (int i = 0; i < n; ++i) {
+    // alpha1 + alpha2 as a rotation (the pairs are unit only to first order: normalise).
+    const double norm = std::sqrt((sin_a[i] * sin_a[i] + cos_a[i] * cos_a[i]) *
+                                  (sin_b[i] * sin_b[i] + cos_b[i] * cos_b[i]));
+    cos_sum[i] = (cos_a[i] * cos_b[i] - sin_a[i] * sin_b[i]) / norm;
+    sin_sum[i] = (sin_a[i] * cos_b[i] + cos_a[i] * sin_b[i]) / norm;
+    // Eq. 33, first: the inclined bridges' angle stays below acos(sqrt((1 + cos^2 alpha) / 2)),
+    // with cos^2 alpha = (1 + cos(alpha1 + alpha2)) / 2. acos decreases: compare cosines.
+    cos_limit[i] = std::min(1.0, std::sqrt(0.25 * (3.0 + cos_sum[i])));
   }
-  return {force_star(inclined) * force_unit_, force_star(vertical) * force_unit_, inclined,
-          vertical};
+  // The limit's angle and bridge volume (Eq. 27 inverted) for every lane, used where it binds.
+  acos_block(cos_limit, limit);
+  for (int i = 0; i < n; ++i) base[i] = limit[i] / deg / filling_coefficient_deg;
+  pow_block(base, 1.0 / filling_exponent, limited_volume);
+  // Selects only, so that the loop vectorises; the rare lanes where the vertical limit may bind
+  // are finished after it.
+  alignas(simd_alignment) double beta_inclined_deg[n], check_vertical[n];
+  for (int i = 0; i < n; ++i) {
+    const bool inclined_limited = cos_even_angle_ < cos_limit[i];
+    const double inclined = inclined_limited ? limited_volume[i] : even_volume_star_;
+    out.inclined_volume_star[i] = inclined;
+    out.vertical_volume_star[i] =
+        inclined_limited ? (water_volume_star_ - 8.0 * inclined) / 4.0 : even_volume_star_;
+    beta_inclined_deg[i] = inclined_limited ? limit[i] / deg : even_angle_deg_;
+    // Eq. 33, second as the geometry requires (beta_v < pi - alpha - beta_i), on the volume;
+    // skipped where the constructor's bound shows it cannot bind.
+    const double free_above =
+        inclined_limited ? vertical_free_above_limited_ : vertical_free_above_even_;
+    check_vertical[i] = sin_sum[i] >= 0.0 ? (cos_sum[i] > free_above ? 0.0 : 1.0) : 1.0;
+  }
+  for (int i = 0; i < n; ++i) {
+    if (check_vertical[i] == 0.0) continue;
+    const double alpha_mean = 0.5 * std::atan2(sin_sum[i], cos_sum[i]);  // Eq. 30
+    out.vertical_volume_star[i] =
+        std::min(out.vertical_volume_star[i],
+                 bridge_volume_for_angle_deg(180.0 - alpha_mean / deg - beta_inclined_deg[i]));
+  }
+  for (int i = 0; i < n; ++i) {
+    out.inclined[i] = force_star(out.inclined_volume_star[i]) * force_unit_;
+    out.vertical[i] = force_star(out.vertical_volume_star[i]) * force_unit_;
+  }
 }
 
 }  // namespace mesosph::micro

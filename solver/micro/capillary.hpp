@@ -4,6 +4,7 @@
 // vertical and inclined bridges is beta_v < pi - alpha - beta_i.
 // Capillary forces enter Love-Weber only (Eq. 34), never the hexagon equations.
 
+#include "solver/micro/aligned.hpp"
 #include "solver/micro/parameters.hpp"
 
 namespace mesosph::micro {
@@ -57,10 +58,22 @@ class CapillaryModel {
   // angles (one atan2 and one pow more where it may bind) of the reference's atan2 pair, cos,
   // acos and five pow.
   Forces bridge_forces(double sin_a, double cos_a, double sin_b, double cos_b) const;
+  // The same for a block of simd_width_doubles meso-structures at once, each argument pointing
+  // at that many consecutive values: the acos and pow of the inclined limit go through the
+  // vector math of vector_math.hpp (within 4 ulp of the scalar calls).
+  struct ForceBlock {
+    alignas(simd_alignment) double inclined[simd_width_doubles];
+    alignas(simd_alignment) double vertical[simd_width_doubles];
+    alignas(simd_alignment) double inclined_volume_star[simd_width_doubles];
+    alignas(simd_alignment) double vertical_volume_star[simd_width_doubles];
+  };
+  void bridge_forces(const double* sin_a, const double* cos_a, const double* sin_b,
+                     const double* cos_b, ForceBlock& out) const;
   // A bridge holds while the gap d - 2r of its contact stays below the rupture distance
-  // V*^(1/3) (Lian et al. 1993, zero contact angle), tested as gap^3 <= V* without a cbrt.
+  // V*^(1/3) (Lian et al. 1993, zero contact angle), tested as gap^3 <= V* without a cbrt
+  // (one comparison of a select, which vectorises).
   static bool holds(double gap, double volume_star) {
-    return gap <= 0.0 || gap * gap * gap <= volume_star;
+    return (gap > 0.0 ? gap * gap * gap : 0.0) <= volume_star;
   }
   double water_volume_star() const { return water_volume_star_; }
 
@@ -75,6 +88,7 @@ class CapillaryModel {
   // cos(alpha1 + alpha2) above which the vertical bridges cannot reach Eq. 33's limit, with the
   // inclined bridges at the energy minimum and at their own limit (-1: always, 2: never).
   double vertical_free_above_even_ = 2.0, vertical_free_above_limited_ = 2.0;
+  double fit_limit_ = 0.0;  // capillary_force_fit_limit()
 };
 
 }  // namespace mesosph::micro

@@ -259,46 +259,64 @@ void RveModel::finish(RveState& state, MesoSums sums) const {
 
 void RveModel::add_capillary_virial(const RveState& state, MesoSums& sums) const {
   // Eq. 34: attractive bridge forces N^cap = -F_c (compression-positive) added to the normal
-  // forces in Love-Weber only. Which bridges count: CapillaryBridges.
+  // forces in Love-Weber only. Which bridges count: CapillaryBridges. A block of meso_block
+  // meso-structures at a time, in loops that vectorise; padding entries have zero weight.
   const bool until_rupture = parameters_.capillary_bridges == CapillaryBridges::until_rupture;
-  std::array<double, 6> bridges{};
-  for (int m = 0; m < state.count; ++m) {
-    const MesoVirial v = mesostructure_virial(state.fields.data(), m, constants_);
-    const double sa = state.value(MesoField::a_sin_alpha, m);
-    const double ca = state.value(MesoField::a_cos_alpha, m);
-    const double sb = state.value(MesoField::b_sin_alpha, m);
-    const double cb = state.value(MesoField::b_cos_alpha, m);
-    const CapillaryModel::Forces f = capillary_->bridge_forces(sa, ca, sb, cb);
-    // Per hexagon: factor of its inclined and of its vertical bridges.
-    const auto bridged = [&](const HexagonForces& h, double weight, double& inclined,
-                             double& vertical) {
-      if (until_rupture) {
-        inclined = CapillaryModel::holds(h.d_inclined - 2.0, f.inclined_volume_star) ? 1.0 : 0.0;
-        vertical = CapillaryModel::holds(h.d_vertical - 2.0, f.vertical_volume_star) ? 1.0 : 0.0;
-      } else {
-        inclined = vertical = weight;
+  constexpr int n = meso_block;
+  alignas(simd_alignment) double virial[6][n] = {};
+  CapillaryModel::ForceBlock f;
+  for (int first = 0; first < state.count; first += n) {
+    const double* block = state.fields.data() + meso_index(MesoField::l_n, first);
+    const auto field = [&](MesoField name) { return block + static_cast<int>(name) * n; };
+    const double *sa = field(MesoField::a_sin_alpha), *ca = field(MesoField::a_cos_alpha);
+    const double *sb = field(MesoField::b_sin_alpha), *cb = field(MesoField::b_cos_alpha);
+    const double* a_inclined = field(MesoField::a_overlap_inclined);
+    const double* a_vertical = field(MesoField::a_overlap_vertical);
+    const double* b_inclined = field(MesoField::b_overlap_inclined);
+    const double* b_vertical = field(MesoField::b_overlap_vertical);
+    capillary_->bridge_forces(sa, ca, sb, cb, f);
+    // Which bridges hold: 1 or 0 per inclined and vertical bridge of hexagons A and B.
+    alignas(simd_alignment) double ia[n], va[n], ib[n], vb[n];
+    if (until_rupture) {
+      for (int i = 0; i < n; ++i) {  // the gap d - 2r is minus the overlap
+        ia[i] = CapillaryModel::holds(-a_inclined[i], f.inclined_volume_star[i]) ? 1.0 : 0.0;
+        va[i] = CapillaryModel::holds(-a_vertical[i], f.vertical_volume_star[i]) ? 1.0 : 0.0;
+        ib[i] = CapillaryModel::holds(-b_inclined[i], f.inclined_volume_star[i]) ? 1.0 : 0.0;
+        vb[i] = CapillaryModel::holds(-b_vertical[i], f.vertical_volume_star[i]) ? 1.0 : 0.0;
       }
-    };
-    double ia = 0.0, va = 0.0, ib = 0.0, vb = 0.0;
-    bridged(v.a, v.weight_a, ia, va);
-    bridged(v.b, v.weight_b, ib, vb);
-    if (ia + va + ib + vb == 0.0) continue;
-    const double inclined = -f.inclined, vertical = -f.vertical;
-    const double nn =
-        4.0 * ia * inclined * v.a.d_inclined * ca * ca + 2.0 * va * vertical * v.a.d_vertical +
-        4.0 * ib * inclined * v.b.d_inclined * cb * cb + 2.0 * vb * vertical * v.b.d_vertical;
-    const double tt = 4.0 * ia * inclined * v.a.d_inclined * sa * sa;
-    const double ww = 4.0 * ib * inclined * v.b.d_inclined * sb * sb;
-    // Eq. 17's rotation to the global frame with the set's frame products, as the kernel does.
-    const double w = orientations_->weight(m);
-    for (int c = 0; c < 6; ++c) {
-      bridges[c] +=
-          w * (nn * orientations_->product(0, c)[m] + tt * orientations_->product(1, c)[m] +
-               ww * orientations_->product(2, c)[m]);
+    } else {
+      for (int i = 0; i < n; ++i) {
+        const MesoVirial v = first + i < state.count
+                                 ? mesostructure_virial(state.fields.data(), first + i, constants_)
+                                 : MesoVirial{};
+        ia[i] = va[i] = v.weight_a;
+        ib[i] = vb[i] = v.weight_b;
+      }
+    }
+    const double* weight = orientations_->weights() + first;
+    for (int i = 0; i < n; ++i) {
+      const double inclined = -f.inclined[i], vertical = -f.vertical[i];
+      const double a_d1 = 2.0 - a_inclined[i], a_d2 = 2.0 - a_vertical[i];
+      const double b_d1 = 2.0 - b_inclined[i], b_d2 = 2.0 - b_vertical[i];
+      const double nn =
+          4.0 * ia[i] * inclined * a_d1 * ca[i] * ca[i] + 2.0 * va[i] * vertical * a_d2 +
+          4.0 * ib[i] * inclined * b_d1 * cb[i] * cb[i] + 2.0 * vb[i] * vertical * b_d2;
+      const double tt = 4.0 * ia[i] * inclined * a_d1 * sa[i] * sa[i];
+      const double ww = 4.0 * ib[i] * inclined * b_d1 * sb[i] * sb[i];
+      // Eq. 17's rotation to the global frame with the set's frame products, as the kernel does.
+      for (int c = 0; c < 6; ++c) {
+        virial[c][i] += weight[i] * (nn * orientations_->product(0, c)[first + i] +
+                                     tt * orientations_->product(1, c)[first + i] +
+                                     ww * orientations_->product(2, c)[first + i]);
+      }
     }
   }
   // The products hold 2 e_i e_j off the diagonal.
-  for (std::size_t c = 0; c < 6; ++c) sums.virial[c] += (c < 3 ? 1.0 : 0.5) * bridges[c];
+  for (int c = 0; c < 6; ++c) {
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) sum += virial[c][i];
+    sums.virial[static_cast<std::size_t>(c)] += (c < 3 ? 1.0 : 0.5) * sum;
+  }
 }
 
 void RveModel::refresh(RveState& state) const {

@@ -11,6 +11,7 @@
 #include "solver/micro/capillary.hpp"
 #include "solver/micro/element_test.hpp"
 #include "solver/micro/rve.hpp"
+#include "solver/micro/vector_math.hpp"
 
 namespace mesosph::micro {
 namespace {
@@ -104,6 +105,37 @@ TEST(CapillaryModelForces, FromTheHexagonAnglesEqualTheReferenceSplit) {
   EXPECT_GT(neither, 0);
   EXPECT_GT(inclined_only, 0);
   EXPECT_GT(both, 0);
+  EXPECT_LT(worst, 1e-12);
+}
+
+// The block form, with a different angle pair in every lane (the stress update's form).
+TEST(CapillaryModelForces, ABlockEqualsTheReferenceLaneByLane) {
+  MicroParameters parameters;
+  parameters.water_content = 0.10;
+  const CapillaryModel model(parameters);
+  constexpr int n = simd_width_doubles;
+  double worst = 0.0;
+  for (int block = 0; block < 50; ++block) {
+    double sa[n], ca[n], sb[n], cb[n], alpha_mean[n];
+    for (int i = 0; i < n; ++i) {
+      const double a = (31.0 + 0.137 * (block * n + i)) * pi / 180.0;  // 31 ... 85.7 deg
+      const double b = (85.0 - 0.119 * (block * n + i)) * pi / 180.0;  // 85 ... 37.5 deg
+      sa[i] = std::sin(a), ca[i] = std::cos(a), sb[i] = std::sin(b), cb[i] = std::cos(b);
+      alpha_mean[i] = 0.5 * (a + b);
+    }
+    CapillaryModel::ForceBlock forces;
+    model.bridge_forces(sa, ca, sb, cb, forces);
+    for (int i = 0; i < n; ++i) {
+      const CapillaryModel::Forces reference = model.bridge_forces(alpha_mean[i]);
+      worst = std::max(
+          {worst, std::abs(forces.inclined[i] / reference.inclined - 1.0),
+           std::abs(forces.vertical[i] / reference.vertical - 1.0),
+           std::abs(forces.inclined_volume_star[i] / reference.inclined_volume_star - 1.0),
+           std::abs(forces.vertical_volume_star[i] / reference.vertical_volume_star - 1.0)});
+    }
+  }
+  std::printf("block of %d lanes, vector math %s: largest difference %.2e\n", n,
+              vector_math_available ? "on" : "off", worst);
   EXPECT_LT(worst, 1e-12);
 }
 
