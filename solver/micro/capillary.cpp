@@ -134,8 +134,9 @@ CapillaryModel::Forces CapillaryModel::bridge_forces(double sin_a, double cos_a,
                                                      double cos_b) const {
   double sa[simd_width_doubles], ca[simd_width_doubles], sb[simd_width_doubles],
       cb[simd_width_doubles];
-  for (int i = 0; i < simd_width_doubles; ++i)
+  for (int i = 0; i < simd_width_doubles; ++i) {
     sa[i] = sin_a, ca[i] = cos_a, sb[i] = sin_b, cb[i] = cos_b;
+  }
   ForceBlock block;
   bridge_forces(sa, ca, sb, cb, block);
   return {block.inclined[0], block.vertical[0], block.inclined_volume_star[0],

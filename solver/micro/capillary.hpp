@@ -51,16 +51,16 @@ class CapillaryModel {
   // From the mean opening angle alpha = (alpha1 + alpha2) / 2 (Eq. 30), through
   // split_capillary_water: the reference.
   Forces bridge_forces(double alpha_mean) const;
-  // The same forces from the two hexagons' opening angles as (sin, cos), as the stress update
-  // needs them once per meso-structure. Equal to the reference up to rounding: the coalescence
-  // tests of Eq. 33 compare cosines and volumes instead of angles, and the vertical limit is
-  // evaluated only where a bound shows it may bind, so one acos and one pow remain at most
-  // angles (one atan2 and one pow more where it may bind) of the reference's atan2 pair, cos,
-  // acos and five pow.
+  // The same forces from the two hexagons' opening angles as (sin, cos): the block form below
+  // for a single meso-structure.
   Forces bridge_forces(double sin_a, double cos_a, double sin_b, double cos_b) const;
-  // The same for a block of simd_width_doubles meso-structures at once, each argument pointing
-  // at that many consecutive values: the acos and pow of the inclined limit go through the
-  // vector math of vector_math.hpp (within 4 ulp of the scalar calls).
+  // The same for a block of simd_width_doubles meso-structures, each argument pointing at that
+  // many consecutive values, as the stress update needs them. Equal to the reference up to
+  // rounding: the coalescence tests of Eq. 33 compare cosines and volumes instead of angles,
+  // the vertical limit is evaluated only where a bound shows it may bind, and the inclined
+  // limit's acos and pow go through the vector math of vector_math.hpp (within 4 ulp). Of the
+  // reference's two atan2, cos, acos and five pow per meso-structure, one vector acos and one
+  // vector pow per block remain, and an atan2 and a pow where the vertical limit may bind.
   struct ForceBlock {
     alignas(simd_alignment) double inclined[simd_width_doubles];
     alignas(simd_alignment) double vertical[simd_width_doubles];

@@ -1,8 +1,9 @@
 #pragma once
 // acos and pow of a block of simd_width_doubles values through glibc's vector math library
 // (libmvec, linked through libm.so), which documents at most 4 ulp of error. GCC vectorises
-// neither call without -ffast-math, and a scalar call costs 20-40 ns, most of a wet RVE's
-// capillary work. Elsewhere (no AVX-512 or AVX2, another C library) the scalar calls.
+// neither call without -ffast-math, and scalar libm calls had taken 64 % of the time of
+// unsaturated-plane-strain (perf record), in its capillary forces. Elsewhere (no AVX-512 or
+// AVX2, another C library) the scalar calls.
 
 #include <cmath>
 
