@@ -1,7 +1,7 @@
 #pragma once
 // acos and pow of a block of simd_width_doubles values through glibc's vector math library
 // (libmvec, linked through libm.so), which documents at most 4 ulp of error. GCC vectorises
-// neither call without -ffast-math, and scalar libm calls had taken 64 % of the time of
+// neither call without -ffast-math, and scalar libm calls had taken 70 % of the time of
 // unsaturated-plane-strain (perf record), in its capillary forces. Elsewhere (no AVX-512 or
 // AVX2, another C library) the scalar calls.
 
