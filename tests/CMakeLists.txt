@@ -26,6 +26,39 @@ mesosph_test_suite(scenario mesosph_solver)
 # The bad-input table is also run through the executable.
 add_dependencies(mesosph_scenario_tests mesosph)
 mesosph_test_suite(micro mesosph_micro)
+
+# solver/micro/vector_math.hpp has three paths (libmvec's AVX-512 or AVX2 variants, or libm), and
+# the native build compiles one. The capillary block's tests are built again with the target
+# narrowed, from the sources they need alone (an executable that linked mesosph_micro could take
+# the native copy of an inline function). -march=native passes its extensions as explicit -m
+# flags, which a later -march does not undo: the -mno- flags do. Each suite checks which path it
+# compiled.
+function(mesosph_vector_path_suite path)
+  set(name mesosph_capillary_${path}_tests)
+  add_executable(${name} ${CMAKE_CURRENT_SOURCE_DIR}/micro/test_capillary_forces.cpp
+                 ${PROJECT_SOURCE_DIR}/solver/micro/capillary.cpp
+                 ${PROJECT_SOURCE_DIR}/solver/micro/parameters.cpp)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE ${ARGN})
+  target_compile_definitions(${name} PRIVATE MESOSPH_EXPECTED_VECTOR_PATH="${path}")
+  target_link_libraries(${name} PRIVATE GTest::gtest_main mesosph_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${path}." PROPERTIES LABELS micro)
+endfunction()
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_FLAGS "-march=native")
+  check_cxx_source_compiles("#ifndef __AVX512F__\n#error\n#endif\nint main() {}"
+                            MESOSPH_HOST_HAS_AVX512)
+  check_cxx_source_compiles("#ifndef __AVX2__\n#error\n#endif\nint main() {}" MESOSPH_HOST_HAS_AVX2)
+  unset(CMAKE_REQUIRED_FLAGS)
+  # The native suite runs the host's widest path; these, the others the host can execute.
+  if(MESOSPH_HOST_HAS_AVX2 AND (MESOSPH_HOST_HAS_AVX512 OR NOT MESOSPH_NATIVE))
+    mesosph_vector_path_suite(avx2 -march=x86-64-v3 -mno-avx512f)
+  endif()
+  if(MESOSPH_HOST_HAS_AVX2 AND MESOSPH_NATIVE)
+    mesosph_vector_path_suite(scalar -march=x86-64 -mno-avx)
+  endif()
+endif()
 mesosph_test_suite(validation mesosph_solver)
 if(MESOSPH_BUILD_VIZ)
   mesosph_test_suite(viz mesosph_viz mesosph_solver)

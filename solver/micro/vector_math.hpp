@@ -34,6 +34,16 @@ inline constexpr bool vector_math_available =
     false;
 #endif
 
+// The path this translation unit compiled: "avx512", "avx2" or "scalar".
+inline constexpr const char* vector_math_path =
+#if defined(MESOSPH_LIBMVEC) && defined(__AVX512F__)
+    "avx512";
+#elif defined(MESOSPH_LIBMVEC)
+    "avx2";
+#else
+        "scalar";
+#endif
+
 // y[i] = acos(x[i]) for i < simd_width_doubles.
 inline void acos_block(const double* x, double* y) {
 #if defined(MESOSPH_LIBMVEC) && defined(__AVX512F__)
