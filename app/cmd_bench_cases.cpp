@@ -110,7 +110,7 @@ std::vector<std::filesystem::path> case_files(const BenchCasesOptions& o) {
 std::string cases_csv(const std::vector<CaseRow>& rows) {
   std::ostringstream csv;
   csv << "case,dimension,aspect_ratio,particles,mesostructures,end_t_norm,steps,wall_time_s,"
-         "particle_steps_per_s,rve_share,deferred_share,L_norm,lube_L,H_norm,lube_H,"
+         "particle_steps_per_s,rve_share,deferred_share,L_norm,L_bulk_norm,lube_L,H_norm,lube_H,"
          "time_to_rest_s,status\n";
   for (const CaseRow& r : rows) {
     const auto& m = r.result.final_metrics;
@@ -119,8 +119,8 @@ std::string cases_csv(const std::vector<CaseRow>& rows) {
         << r.result.steps << ',' << number(r.result.wall_time_s, "%.3f") << ','
         << number(r.result.particle_steps_per_s, "%.4g") << ',' << number(r.rve_share, "%.4f")
         << ',' << number(r.deferred_share, "%.4f") << ',' << number(m.L_norm, "%.5g") << ','
-        << number(r.lube_L, "%.4g") << ',' << number(m.H_norm, "%.5g") << ','
-        << number(r.lube_H, "%.4g") << ','
+        << number(m.L_bulk_norm, "%.5g") << ',' << number(r.lube_L, "%.4g") << ','
+        << number(m.H_norm, "%.5g") << ',' << number(r.lube_H, "%.4g") << ','
         << (r.result.time_to_rest >= 0.0 ? number(r.result.time_to_rest, "%.4g") : "") << ','
         << csv_field(r.result.status) << '\n';
   }
@@ -139,9 +139,10 @@ std::string cases_markdown(const std::vector<CaseRow>& rows, int threads,
         "in neighbour search, interactions and integration (SPH). Deviation from Lube et al. "
         "2005 in per cent.\n\n"
         "| case | particles | meso-structures | steps | wall | particle-steps/s | RVE / SPH | "
-        "deferred | [L] | Lube [L] | dev | [H] | Lube [H] | dev | at rest from | status |\n"
+        "deferred | [L] | Lube [L] | dev | [L] 99 % | dev | [H] | Lube [H] | dev | at rest "
+        "from | status |\n"
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | "
-        "--- | --- |\n";
+        "--- | --- | --- | --- |\n";
   for (const CaseRow& r : rows) {
     const auto& m = r.result.final_metrics;
     const std::string split = r.mesostructures > 0
@@ -155,7 +156,8 @@ std::string cases_markdown(const std::vector<CaseRow>& rows, int threads,
        << number(r.result.particle_steps_per_s, "%.3g") << " | " << split << " | "
        << (r.mesostructures > 0 ? number(100.0 * r.deferred_share, "%.1f %%") : "") << " | "
        << number(m.L_norm, "%.3f") << " | " << number(r.lube_L, "%.2f") << " | "
-       << deviation(m.L_norm, r.lube_L) << " | " << number(m.H_norm, "%.3f") << " | "
+       << deviation(m.L_norm, r.lube_L) << " | " << number(m.L_bulk_norm, "%.3f") << " | "
+       << deviation(m.L_bulk_norm, r.lube_L) << " | " << number(m.H_norm, "%.3f") << " | "
        << number(r.lube_H, "%.2f") << " | " << deviation(m.H_norm, r.lube_H) << " | " << rest
        << " | " << r.result.status << " |\n";
   }

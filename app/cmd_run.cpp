@@ -153,6 +153,8 @@ std::string summary_json(const scenario::CaseConfig& c, const scenario::RunResul
       .add("height_m", m.height)
       .add("L_norm", m.L_norm)
       .add("H_norm", m.H_norm)
+      .add("bulk_front_x", m.bulk_front_x)
+      .add("L_bulk_norm", m.L_bulk_norm)
       .add("time_to_rest_s", r.time_to_rest)
       .add("failure_surface_angle_deg", r.failure_surface_angle_deg);
   if (stages) {
@@ -375,11 +377,13 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
                   static_cast<unsigned long long>(result.steps),
                   format_duration(result.wall_time_s).c_str(), result.particle_steps_per_s);
     console.line(buf);
-    std::snprintf(buf, sizeof buf, "run-out %.4g m, [L] = %.4g, [H] = %.4g, at rest %s",
-                  m.front_x - config.geometry.column_offset, m.L_norm, m.H_norm,
-                  result.time_to_rest >= 0
-                      ? ("from t = " + std::to_string(result.time_to_rest) + " s").c_str()
-                      : "not reached");
+    std::snprintf(
+        buf, sizeof buf,
+        "run-out %.4g m, [L] = %.4g, [H] = %.4g, [L] of 99 %% of the mass %.4g, at rest %s",
+        m.front_x - config.geometry.column_offset, m.L_norm, m.H_norm, m.L_bulk_norm,
+        result.time_to_rest >= 0
+            ? ("from t = " + std::to_string(result.time_to_rest) + " s").c_str()
+            : "not reached");
     console.line(buf);
     if (collapse && m.t_norm >= 1.0) {
       // A stage the run did not reach is "-".

@@ -25,7 +25,7 @@ namespace mesosph::scenario {
 
 // 2: the particles' material frame holds R of F under Green-Naghdi as well (identity in version 1).
 // 3: the simulation section ends with the material's positions at its last neighbour search.
-inline constexpr std::uint32_t checkpoint_format_version = 3;
+inline constexpr std::uint32_t checkpoint_format_version = 4;
 
 struct CheckpointHeader {
   std::uint32_t version = checkpoint_format_version;

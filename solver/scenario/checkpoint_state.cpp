@@ -40,7 +40,9 @@ void write_metrics(BinaryWriter& w, const ColumnMetrics& m) {
                    m.active_fraction, m.closest_pair})
     w.f64(v);
   w.u64(m.step);
-  for (double v : {m.dt, m.T, m.Z, m.eta, m.block_displacement, m.block_velocity}) w.f64(v);
+  for (double v : {m.dt, m.T, m.Z, m.eta, m.block_displacement, m.block_velocity, m.bulk_front_x,
+                   m.L_bulk_norm})
+    w.f64(v);
 }
 
 ColumnMetrics read_metrics(BinaryReader& r) {
@@ -49,7 +51,8 @@ ColumnMetrics read_metrics(BinaryReader& r) {
                     &m.active_fraction, &m.closest_pair})
     *v = r.f64();
   m.step = r.u64();
-  for (double* v : {&m.dt, &m.T, &m.Z, &m.eta, &m.block_displacement, &m.block_velocity})
+  for (double* v : {&m.dt, &m.T, &m.Z, &m.eta, &m.block_displacement, &m.block_velocity,
+                    &m.bulk_front_x, &m.L_bulk_norm})
     *v = r.f64();
   return m;
 }

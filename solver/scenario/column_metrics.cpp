@@ -4,11 +4,36 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "solver/scenario/column_lattice.hpp"
 
 namespace mesosph::scenario {
+
+namespace {
+
+// Lube et al. 2005 measure the run-out of the deposit. Ahead of an SPH deposit a few particles
+// fly or slide on, one at a time, the farther the finer the spacing (README, Collapse results),
+// and the farthest particle measures them; a share of the mass measures the deposit.
+template <int Dim>
+double bulk_front(const sph::ParticleSet<Dim>& p, double half) {
+  std::vector<std::pair<double, double>> x_mass(p.size());
+  double total = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    x_mass[i] = {p.position[i][0], p.mass[i]};
+    total += p.mass[i];
+  }
+  std::sort(x_mass.begin(), x_mass.end());
+  double behind = 0.0;
+  for (const auto& [x, mass] : x_mass) {
+    behind += mass;
+    if (behind >= bulk_mass_fraction * total) return x + half;
+  }
+  return x_mass.empty() ? 0.0 : x_mass.back().first + half;
+}
+
+}  // namespace
 
 template <int Dim>
 ColumnMetrics measure_column(const CaseConfig& config, const sph::ParticleSet<Dim>& p, double t) {
@@ -35,6 +60,8 @@ ColumnMetrics measure_column(const CaseConfig& config, const sph::ParticleSet<Di
   m.front_x = front;
   m.height = top;
   m.L_norm = (front - g.column_offset - li) / li;
+  m.bulk_front_x = bulk_front(p, half);
+  m.L_bulk_norm = (m.bulk_front_x - g.column_offset - li) / li;
   m.H_norm = top / li;
   m.kinetic_energy = kinetic;
   if (config.kind == CaseKind::dam_break) {

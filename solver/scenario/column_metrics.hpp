@@ -9,12 +9,17 @@
 namespace mesosph::scenario {
 
 struct ColumnMetrics {
-  double t = 0.0;               // s since release
-  double t_norm = 0.0;          // [t] = t / sqrt(Hi / g)
-  double front_x = 0.0;         // leading edge, m from x = 0
-  double height = 0.0;          // top of the deposit, m
-  double L_norm = 0.0;          // [L] = (Lf - Li) / Li
-  double H_norm = 0.0;          // [H] = Hf / Li
+  double t = 0.0;        // s since release
+  double t_norm = 0.0;   // [t] = t / sqrt(Hi / g)
+  double front_x = 0.0;  // leading edge: the farthest particle's far side, m from x = 0
+  double height = 0.0;   // top of the deposit, m
+  double L_norm = 0.0;   // [L] = (Lf - Li) / Li
+  double H_norm = 0.0;   // [H] = Hf / Li
+  // The front of the bulk: the far side of the particle at which, counted from the back wall,
+  // bulk_mass_fraction of the mass is reached. The few particles thrown ahead of the deposit
+  // are not counted.
+  double bulk_front_x = 0.0;    // m from x = 0
+  double L_bulk_norm = 0.0;     // (bulk_front_x - Li) / Li
   double kinetic_energy = 0.0;  // J (per metre of thickness in plane strain)
   double active_fraction = 1.0;
   double closest_pair = 0.0;  // smallest material-particle distance / dx (clumping: << 1)
@@ -26,6 +31,9 @@ struct ColumnMetrics {
   // Block on an incline: mean displacement and velocity along the slope.
   double block_displacement = 0.0, block_velocity = 0.0;
 };
+
+// The share of the mass behind the bulk's front.
+inline constexpr double bulk_mass_fraction = 0.99;
 
 template <int Dim>
 ColumnMetrics measure_column(const CaseConfig& config, const sph::ParticleSet<Dim>& particles,

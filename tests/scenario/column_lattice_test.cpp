@@ -48,6 +48,8 @@ TEST(ColumnLattice, TheBuiltColumnMeasuresZeroRunOutAtItsStart) {
   const ColumnMetrics m = measure_column<2>(config, built.scene.particles, t);
   EXPECT_NEAR(m.front_x, 0.0975, 1e-15);
   EXPECT_NEAR(m.L_norm, 0.0, 1e-14);
+  EXPECT_NEAR(m.bulk_front_x, 0.0975, 1e-15);  // the last column holds 13 of 169
+  EXPECT_NEAR(m.L_bulk_norm, 0.0, 1e-14);
   EXPECT_NEAR(m.H_norm, 1.0, 1e-14);
   EXPECT_NEAR(m.t_norm, 1.0, 1e-14);
 }
