@@ -47,6 +47,7 @@ struct BenchMicroOptions {
   int orientations = 500;
   double state_megabytes = 300.0;
   int repeats = 11;
+  double water_content = 0.0;  // > 0: the capillary bridges' virial is timed with the kernel
   micro::Reactivation reactivation = micro::Reactivation::integrate_open_geometry;
 };
 
@@ -112,6 +113,7 @@ double pass(const micro::RveModel& model, Population& p, int threads, double sig
     micro::MesoSums sums;
     micro::RveState& state = p.states[static_cast<std::size_t>(i)];
     micro::advance_mesostructures(set, state.fields.data(), state.stride, e, constants, &sums);
+    model.add_capillary_virial(state, sums);
     state.stress_compression[0] = sums.virial[0] / sums.volume;  // keep the sums alive
   }
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -138,11 +140,18 @@ void run(const BenchMicroOptions& o) {
     set_exit_code(kExitBadInput);
     return;
   }
+  if (!(o.water_content >= 0.0 && o.water_content <= 0.5)) {
+    std::cerr << "mesosph bench micro: --water-content = " << o.water_content
+              << " is out of range: allowed [0, 0.5]\n";
+    set_exit_code(kExitBadInput);
+    return;
+  }
   try {
     auto set = std::make_shared<const micro::OrientationSet>(
         micro::OrientationSet::quadrature(o.orientations, 1));
     micro::MicroParameters parameters;
     parameters.reactivation = o.reactivation;
+    parameters.water_content = o.water_content;
     const micro::RveModel model(parameters, set);
     Population population = make_population(model, o);
     const double updates = static_cast<double>(population.mesostructures);
@@ -171,8 +180,10 @@ void run(const BenchMicroOptions& o) {
     json << "{\n"
          << "  \"what\": \"one sub-step per meso-structure: localisation (Eq. 7), hexagons A and B "
             "(elastic predictor, Coulomb test, plastic corrector, opening), Love-Weber, volume, "
-            "stress accumulation; many particles' RVEs, state out of cache\",\n"
+            "stress accumulation, and with water the capillary bridges (Eqs. 33-34); many "
+            "particles' RVEs, state out of cache\",\n"
          << "  \"reactivation\": \"" << micro::to_string(o.reactivation) << "\",\n"
+         << "  \"water_content\": " << o.water_content << ",\n"
          << "  \"orientations_per_particle\": " << set->size() << ",\n"
          << "  \"particles\": " << population.states.size() << ",\n"
          << "  \"state_megabytes\": " << updates * mutable_state_bytes / 1e6 << ",\n"
@@ -204,10 +215,11 @@ void run(const BenchMicroOptions& o) {
     std::filesystem::create_directories(dir);
     scenario::write_file_atomically(dir / "micro.json", json.str());
     std::printf(
-        "bench micro: %zu particles x %d orientations (%.0f MB): %.2f ns/update 1 thread, "
-        "%.2f ns/update 2 threads (%.2f per core); floor %.2f / %.2f ns -> %s\n",
-        population.states.size(), set->size(), updates * mutable_state_bytes / 1e6, ns[1], ns[2],
-        2.0 * ns[2], floor_1, floor_2, (dir / "micro.json").string().c_str());
+        "bench micro: %zu particles x %d orientations (%.0f MB), w_c %g: %.2f ns/update 1 "
+        "thread, %.2f ns/update 2 threads (%.2f per core); floor of the dry kernel %.2f / %.2f ns "
+        "-> %s\n",
+        population.states.size(), set->size(), updates * mutable_state_bytes / 1e6, o.water_content,
+        ns[1], ns[2], 2.0 * ns[2], floor_1, floor_2, (dir / "micro.json").string().c_str());
     set_exit_code(kExitOk);
   } catch (const std::exception& error) {
     std::cerr << "mesosph bench micro: " << error.what() << '\n';
@@ -228,6 +240,9 @@ void register_bench_micro(CLI::App& bench) {
   sub->add_option("--state-mb", options->state_megabytes, "total RVE state (MB)")
       ->capture_default_str();
   sub->add_option("--repeats", options->repeats, "timed passes (median reported)")
+      ->capture_default_str();
+  sub->add_option("--water-content", options->water_content,
+                  "w_c of the RVEs; above 0 the capillary bridges are timed too")
       ->capture_default_str();
   add_reactivation_option(sub, &options->reactivation);
   sub->callback([options] { run(*options); });

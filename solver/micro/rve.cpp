@@ -251,13 +251,14 @@ void RveModel::substeps(RveState& state, const std::array<double, 6>& strain_com
 }
 
 void RveModel::finish(RveState& state, MesoSums sums) const {
-  if (capillary_) add_capillary_virial(state, sums);
+  add_capillary_virial(state, sums);
   for (std::size_t c = 0; c < 6; ++c) state.stress_compression[c] = sums.virial[c] / sums.volume;
   state.mean_volume = sums.volume;
   state.active_fraction = sums.active;
 }
 
 void RveModel::add_capillary_virial(const RveState& state, MesoSums& sums) const {
+  if (!capillary_) return;  // dry
   // Eq. 34: attractive bridge forces N^cap = -F_c (compression-positive) added to the normal
   // forces in Love-Weber only. Which bridges count: CapillaryBridges. A block of meso_block
   // meso-structures at a time, in loops that vectorise; padding entries have zero weight.

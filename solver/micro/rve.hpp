@@ -154,11 +154,13 @@ class RveModel {
 
   // Capillary bridge split of the meso-structures (Eqs. 28-33); empty if water_content == 0.
   const CapillaryModel* capillary() const { return capillary_ ? &*capillary_ : nullptr; }
+  // The capillary bridges' part of an update (Eq. 34), added to the meso-structures' sums;
+  // nothing when dry. Public for `mesosph bench micro`, which times it with the kernel.
+  void add_capillary_virial(const RveState& state, MesoSums& sums) const;
 
  private:
   void substeps(RveState& state, const std::array<double, 6>& strain_compression, int count) const;
   void finish(RveState& state, MesoSums sums) const;
-  void add_capillary_virial(const RveState& state, MesoSums& sums) const;
 
   MicroParameters parameters_;
   std::shared_ptr<const OrientationSet> orientations_;
