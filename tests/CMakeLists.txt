@@ -16,8 +16,15 @@ function(mesosph_test_suite name)
   # ctest runs tests side by side on few cores: one OpenMP thread each, and threads that sleep
   # rather than spin while they wait (a spinning team under oversubscription is many times
   # slower). Tests of thread-count independence set their own counts.
+  # The validation runs take seconds to minutes, the rest milliseconds: ctest starts the costly
+  # ones first (a clean build has no timings of its own), so that the short tests fill the cores
+  # at the end instead of one long run ending the suite alone.
+  set(cost 1)
+  if(name STREQUAL "validation")
+    set(cost 100)
+  endif()
   gtest_discover_tests(mesosph_${name}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name}
-                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE")
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE" COST ${cost})
 endfunction()
 
 mesosph_test_suite(sph mesosph_solver)

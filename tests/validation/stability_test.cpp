@@ -6,7 +6,10 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "solver/scenario/case_run.hpp"
 #include "solver/scenario/stability_suite.hpp"
@@ -14,19 +17,56 @@
 namespace mesosph::scenario {
 namespace {
 
-TEST(Stability, QuickScenesCompleteBoundedOrStopCleanly) {
-  omp_set_num_threads(1);  // 100 particles; results do not depend on the thread count
+// The quick scenes named, run one after another on one thread (100 particles; results do not
+// depend on the thread count). Whatever happened, nothing written holds a NaN or an infinity.
+std::map<std::string, StabilityOutcome> run_quick_scenes(const std::vector<std::string>& names) {
+  omp_set_num_threads(1);
   std::map<std::string, StabilityOutcome> r;
   for (const auto& scene : stability_scenes(true, 24)) {
+    if (std::find(names.begin(), names.end(), scene.name) == names.end()) continue;
     r[scene.name] = run_stability_scene(scene, MESOSPH_CASES_DIR);
     const auto& o = r[scene.name];
     std::printf("%-20s %s [t] %.2f [L] %.3f [H] %.3f max KE %.2e M g Hi, closest pair %.3f dx\n",
                 scene.name.c_str(), o.completed ? "completed" : "stopped  ", o.end_t_norm, o.L_norm,
                 o.H_norm, o.max_kinetic, o.closest_pair);
-    // Never a NaN or an infinity in what was written, whatever happened.
     EXPECT_TRUE(o.finite_outputs) << scene.name;
   }
-  ASSERT_EQ(r.size(), 8u);
+  EXPECT_EQ(r.size(), names.size());
+  return r;
+}
+
+// A scene that must complete: to its end time with the released energy bounded (the column's
+// potential energy above its base is M g Hi / 2) and no pair of particles closer than half the
+// lattice.
+void expect_completes_bounded(const std::string& name, const StabilityOutcome& o) {
+  EXPECT_TRUE(o.completed) << name << ": " << o.status;
+  EXPECT_NEAR(o.end_t_norm, name == "wet-coalescence" ? 1.0 : 2.0, 0.05) << name;
+  EXPECT_LT(o.max_kinetic, 0.05) << name;
+  EXPECT_GT(o.closest_pair, 0.5) << name;
+  EXPECT_TRUE(o.clumping.empty()) << name << ": " << o.clumping;
+  EXPECT_LT(o.H_norm, 1.1) << name;  // no particle thrown up
+}
+
+// The quick set is split in two tests of about equal cost, which ctest runs side by side; both
+// run the shipped scene, cfl-0.3, as their reference.
+const std::vector<std::string> kTimeStepScenes = {"cfl-0.3", "cfl-0.15", "cfl-3",
+                                                  "jitter-0.2-cfl-0.15"};
+const std::vector<std::string> kReleaseScenes = {"cfl-0.3", "jitter-0.2", "gate-removed",
+                                                 "frictionless-floor", "wet-coalescence"};
+
+TEST(Stability, TheTwoHalvesRunEveryQuickScene) {
+  for (const auto& scene : stability_scenes(true, 24)) {
+    const auto in = [&](const std::vector<std::string>& v) {
+      return std::find(v.begin(), v.end(), scene.name) != v.end();
+    };
+    EXPECT_TRUE(in(kTimeStepScenes) || in(kReleaseScenes)) << scene.name;
+  }
+}
+
+// The time step and the irregular start, against the regular lattice at half the CFL number.
+TEST(Stability, QuickTimeStepScenesConvergeOrStopCleanly) {
+  const auto r = run_quick_scenes(kTimeStepScenes);
+  if (r.size() != kTimeStepScenes.size()) return;
 
   // Past the explicit limit the run stops at once and says where, when and what.
   const auto& past = r.at("cfl-3");
@@ -35,18 +75,9 @@ TEST(Stability, QuickScenesCompleteBoundedOrStopCleanly) {
   EXPECT_NE(past.status.find("(step "), std::string::npos) << past.status;
   EXPECT_NE(past.status.find("of particle "), std::string::npos) << past.status;
 
-  // Every other scene completes with the released energy bounded (the column's potential
-  // energy above its base is M g Hi / 2) and no pair of particles closer than half the lattice.
+  for (const auto& [name, o] : r)
+    if (name != "cfl-3") expect_completes_bounded(name, o);
   const auto& ref = r.at("cfl-0.3");
-  for (const auto& [name, o] : r) {
-    if (name == "cfl-3") continue;
-    EXPECT_TRUE(o.completed) << name << ": " << o.status;
-    EXPECT_NEAR(o.end_t_norm, name == "wet-coalescence" ? 1.0 : 2.0, 0.05) << name;
-    EXPECT_LT(o.max_kinetic, 0.05) << name;
-    EXPECT_GT(o.closest_pair, 0.5) << name;
-    EXPECT_TRUE(o.clumping.empty()) << name << ": " << o.clumping;
-    EXPECT_LT(o.H_norm, 1.1) << name;  // no particle thrown up
-  }
   EXPECT_GT(ref.L_norm, 0.05);
   // An irregular start changes the run-out by less than a tenth of Li at [t] = 2, measured where
   // the time step is converged: at the shipped CFL number the irregular lattice's close pairs
@@ -56,6 +87,14 @@ TEST(Stability, QuickScenesCompleteBoundedOrStopCleanly) {
   EXPECT_NEAR(r.at("jitter-0.2-cfl-0.15").L_norm, fine.L_norm, 0.1);
   // The regular lattice is nearly converged at the shipped CFL number.
   EXPECT_NEAR(ref.L_norm, fine.L_norm, 0.2 * fine.L_norm);
+}
+
+// The other half: the release, the floor and the water, each against the shipped scene.
+TEST(Stability, QuickReleaseFloorAndWaterScenesCompleteBounded) {
+  const auto r = run_quick_scenes(kReleaseScenes);
+  if (r.size() != kReleaseScenes.size()) return;
+  for (const auto& [name, o] : r) expect_completes_bounded(name, o);
+  const auto& ref = r.at("cfl-0.3");
   // The instant release and the frictionless floor run out farther than the lifted gate on mu 0.3.
   EXPECT_GT(r.at("gate-removed").L_norm, ref.L_norm);
   EXPECT_GT(r.at("frictionless-floor").L_norm, ref.L_norm);
