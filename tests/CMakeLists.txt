@@ -23,8 +23,11 @@ function(mesosph_test_suite name)
   if(name STREQUAL "validation")
     set(cost 100)
   endif()
+  # One value per property: the discovery script splits a list value (A;B) into separate
+  # arguments, and set_tests_properties then takes B for a property name.
   gtest_discover_tests(mesosph_${name}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name}
-                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=PASSIVE" COST ${cost})
+                       ENVIRONMENT "OMP_NUM_THREADS=1"
+                       ENVIRONMENT_MODIFICATION "OMP_WAIT_POLICY=set:PASSIVE" COST ${cost})
 endfunction()
 
 mesosph_test_suite(sph mesosph_solver)
