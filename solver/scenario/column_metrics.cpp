@@ -13,9 +13,9 @@ namespace mesosph::scenario {
 
 namespace {
 
-// Lube et al. 2005 measure the run-out of the deposit. Ahead of an SPH deposit a few particles
-// fly or slide on, one at a time, the farther the finer the spacing (README, Collapse results),
-// and the farthest particle measures them; a share of the mass measures the deposit.
+// Lube et al. 2005 measure the run-out of the deposit, and the farthest particle may be one thrown
+// ahead of it: a share of the mass measures the deposit alone. (Measured: the bulk's front grows
+// with resolution as much as the farthest particle; README, Collapse results.)
 template <int Dim>
 double bulk_front(const sph::ParticleSet<Dim>& p, double half) {
   std::vector<std::pair<double, double>> x_mass(p.size());

@@ -19,7 +19,7 @@ struct ColumnMetrics {
   // bulk_mass_fraction of the mass is reached. The few particles thrown ahead of the deposit
   // are not counted.
   double bulk_front_x = 0.0;    // m from x = 0
-  double L_bulk_norm = 0.0;     // (bulk_front_x - Li) / Li
+  double L_bulk_norm = 0.0;     // its [L], measured as L_norm is
   double kinetic_energy = 0.0;  // J (per metre of thickness in plane strain)
   double active_fraction = 1.0;
   double closest_pair = 0.0;  // smallest material-particle distance / dx (clumping: << 1)
