@@ -19,7 +19,7 @@
 
 #include "app/command_status.hpp"
 #include "app/exit_codes.hpp"
-#include "app/reactivation_option.hpp"
+#include "app/micro_options.hpp"
 #include "solver/micro/mesostructure.hpp"
 #include "solver/micro/rve.hpp"
 #include "solver/scenario/atomic_write.hpp"

@@ -14,7 +14,7 @@
 
 #include "app/command_status.hpp"
 #include "app/exit_codes.hpp"
-#include "app/reactivation_option.hpp"
+#include "app/micro_options.hpp"
 #include "solver/micro/element_test.hpp"
 #include "solver/scenario/atomic_write.hpp"
 
@@ -97,6 +97,13 @@ std::string summary_json(const ElementCommand& c, const micro::ElementResult& r)
        << "  \"peak_q_over_p\": " << r.peak_q_over_p << ",\n"
        << "  \"axial_strain_at_peak\": " << r.axial_strain_at_peak << ",\n"
        << "  \"phi_peak_deg\": " << r.phi_peak_deg << ",\n"
+       << "  \"peak_principal_ratio\": ";
+  if (c.options.kind == micro::ElementTestKind::biaxial) {
+    json << r.peak_principal_ratio;
+  } else {
+    json << "null";
+  }
+  json << ",\n"
        << "  \"bulk_modulus_Pa\": " << r.bulk_modulus << ",\n"
        << "  \"final_active_fraction\": "
        << (r.records.empty() ? 0.0 : r.records.back().active_fraction) << ",\n"
@@ -179,8 +186,11 @@ void run(const ElementCommand& command) {
 void register_element_command(CLI::App& app) {
   auto command = std::make_shared<ElementCommand>();
   CLI::App* sub = app.add_subcommand(
-      "element", "Element test of one 3D-H RVE: isotropic, drained triaxial, oedometer, shear");
-  sub->add_option("test", command->test, "isotropic | triaxial | oedometer | shear")->required();
+      "element",
+      "Element test of one 3D-H RVE: isotropic, drained triaxial, plane-strain (biaxial), "
+      "oedometer, shear");
+  sub->add_option("test", command->test, "isotropic | triaxial | biaxial | oedometer | shear")
+      ->required();
   sub->add_option("--p0", command->options.p0, "confining pressure (Pa)")->capture_default_str();
   sub->add_option("--e0", command->options.micro.e0, "initial void ratio")->capture_default_str();
   sub->add_option("--orientations", command->options.orientations,
@@ -199,6 +209,7 @@ void register_element_command(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--seed", command->options.seed, "seed of the psi jitter")->capture_default_str();
   add_reactivation_option(sub, &command->options.micro.reactivation);
+  add_failure_label_option(sub, &command->options.micro.label);
   sub->add_option("--out", command->out_dir, "output directory")->capture_default_str();
   sub->add_flag("--plot", command->plot, "also write element.png (q/p and eps_v vs strain)");
   sub->callback([command] { run(*command); });

@@ -61,10 +61,12 @@ std::string control_lost(ElementTestKind kind, const MixedResult& step, double a
 ElementTestKind parse_element_test(const std::string& name) {
   if (name == "isotropic") return ElementTestKind::isotropic;
   if (name == "triaxial") return ElementTestKind::triaxial;
+  if (name == "biaxial") return ElementTestKind::biaxial;
   if (name == "oedometer") return ElementTestKind::oedometer;
   if (name == "shear") return ElementTestKind::shear;
-  throw std::invalid_argument("element test '" + name +
-                              "' is unknown: allowed isotropic, triaxial, oedometer, shear");
+  throw std::invalid_argument(
+      "element test '" + name +
+      "' is unknown: allowed isotropic, triaxial, biaxial, oedometer, shear");
 }
 
 const char* to_string(ElementTestKind kind) {
@@ -73,6 +75,8 @@ const char* to_string(ElementTestKind kind) {
       return "isotropic";
     case ElementTestKind::triaxial:
       return "triaxial";
+    case ElementTestKind::biaxial:
+      return "biaxial";
     case ElementTestKind::oedometer:
       return "oedometer";
     case ElementTestKind::shear:
@@ -152,6 +156,11 @@ ElementResult run_element_test(const ElementTestOptions& o) {
       control.stress_controlled = {true, true, false, false, false, false};
       target[0] = target[1] = -o.p0;
       guess = {0.3 * step, 0.3 * step, -step, 0, 0, 0};
+    } else if (o.kind == ElementTestKind::biaxial) {
+      // Plane strain: eps_yy stays zero (prescribed), sigma_xx is held at p0.
+      control.stress_controlled = {true, false, false, false, false, false};
+      target[0] = -o.p0;
+      guess = {0.4 * step, 0, -step, 0, 0, 0};
     } else if (o.kind == ElementTestKind::oedometer) {
       guess = {0, 0, -step, 0, 0, 0};
     } else {  // simple shear in x-z, normal stress on z held, gamma = 2 eps_xz
@@ -190,6 +199,16 @@ ElementResult run_element_test(const ElementTestOptions& o) {
   }
   const double m = result.peak_q_over_p;
   result.phi_peak_deg = std::asin(std::min(1.0, 3.0 * m / (6.0 + m))) * 180.0 / std::numbers::pi;
+  if (o.kind == ElementTestKind::biaxial) {
+    for (const ElementRecord& r : rows) {
+      const double s3 = -r.stress(0, 0);
+      if (s3 > 0.0)
+        result.peak_principal_ratio = std::max(result.peak_principal_ratio, -r.stress(2, 2) / s3);
+    }
+    const double k = result.peak_principal_ratio;
+    result.phi_peak_deg =
+        k > 0.0 ? std::asin((k - 1.0) / (k + 1.0)) * 180.0 / std::numbers::pi : 0.0;
+  }
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

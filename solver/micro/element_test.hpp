@@ -1,7 +1,9 @@
 #pragma once
 // Element tests of one RVE: isotropic compression (with extension and recompression), drained
-// triaxial compression (lateral stress held by mixed control), oedometric compression and simple
-// shear under constant normal stress. Axis z is the axial / normal direction.
+// triaxial compression (lateral stress held by mixed control), drained plane-strain (biaxial)
+// compression, oedometric compression and simple shear under constant normal stress. Axis z is
+// the axial / normal direction; the biaxial test holds the strain along y at zero and the stress
+// along x at p0, as a plane-strain collapse does at its free face.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -12,7 +14,7 @@
 
 namespace mesosph::micro {
 
-enum class ElementTestKind { isotropic, triaxial, oedometer, shear };
+enum class ElementTestKind { isotropic, triaxial, biaxial, oedometer, shear };
 ElementTestKind parse_element_test(const std::string& name);  // throws std::invalid_argument
 const char* to_string(ElementTestKind kind);
 
@@ -47,7 +49,12 @@ struct ElementResult {
   int orientations = 0;
   double peak_q_over_p = 0.0;
   double axial_strain_at_peak = 0.0;
-  double phi_peak_deg = 0.0;          // triaxial compression: sin(phi) = 3 M / (6 + M)
+  // Peak mobilised friction angle. Triaxial (and the kinds without a Mohr-Coulomb reading):
+  // sin(phi) = 3 M / (6 + M) at the peak q/p = M. Biaxial: sin(phi) = (s1 - s3) / (s1 + s3) at
+  // the peak of s1 / s3, with s1 = -sigma_zz, s3 = -sigma_xx; the intermediate -sigma_yy does
+  // not enter, as in Mohr-Coulomb.
+  double phi_peak_deg = 0.0;
+  double peak_principal_ratio = 0.0;  // biaxial: the peak of sigma_zz / sigma_xx
   double bulk_modulus = 0.0;          // Pa, secant p0 / eps_v of the isotropic confinement
   double max_control_residual = 0.0;  // Pa
   long rve_updates = 0;               // RVE updates spent, mixed-control trials included

@@ -112,6 +112,33 @@ TEST(CommandLine, ElementTakesTheReactivationRuleByItsCaseFileName) {
   EXPECT_FALSE(std::filesystem::exists(bad));
 }
 
+TEST(CommandLine, ElementBiaxialTakesTheFailureLabelByItsCaseFileName) {
+  // The plane-strain test reports its peak principal stress ratio and the label it ran with; a
+  // wrong label exits 2, names the option and writes nothing.
+  const auto out = scratch("element_biaxial");
+  const auto log = std::filesystem::temp_directory_path() / "mesosph_cli_biaxial.log";
+  ASSERT_EQ(run_mesosph("element biaxial --p0 1000 --orientations 50 --strain 0.002 --step 1e-5 "
+                        "--label per_hexagon --out " +
+                            out.string(),
+                        log),
+            0)
+      << read_text(log);
+  const std::string summary = read_text(out / "summary.json");
+  EXPECT_NE(summary.find("\"test\": \"biaxial\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"failure_label\": \"per_hexagon\""), std::string::npos) << summary;
+  const std::size_t at = summary.find("\"peak_principal_ratio\": ");
+  ASSERT_NE(at, std::string::npos) << summary;
+  // Compression along z against 1 kPa held along x: sigma_zz / sigma_xx well above 1.
+  EXPECT_GT(std::stod(summary.substr(at + 24)), 2.0) << summary;
+  std::filesystem::remove_all(out);
+  const auto bad = scratch("element_biaxial_bad");
+  const auto err = std::filesystem::temp_directory_path() / "mesosph_cli_biaxial_bad.log";
+  EXPECT_EQ(run_mesosph("element biaxial --label hexagon --out " + bad.string(), log, err), 2);
+  const std::string message = read_text(err);
+  EXPECT_NE(message.find("--label: 'hexagon' is not one of"), std::string::npos) << message;
+  EXPECT_FALSE(std::filesystem::exists(bad));
+}
+
 TEST(CommandLine, ElementStopsWithExitThreeWhenTheLateralStressIsLost) {
   // 52 meso-structures at 1 kPa all open near 0.1 % strain: exit 3, the message and summary.json
   // say where, and element.csv ends at the last step that held the lateral stress.
