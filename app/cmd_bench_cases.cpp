@@ -122,7 +122,7 @@ std::string cases_csv(const std::vector<CaseRow>& rows) {
         << number(m.L_bulk_norm, "%.5g") << ',' << number(r.lube_L, "%.4g") << ','
         << number(m.H_norm, "%.5g") << ',' << number(r.lube_H, "%.4g") << ','
         << (r.result.time_to_rest >= 0.0 ? number(r.result.time_to_rest, "%.4g") : "") << ','
-        << csv_field(r.result.status) << '\n';
+        << csv_field(r.result.status + (r.result.ended_at_rest ? " at rest" : "")) << '\n';
   }
   return csv.str();
 }
@@ -159,7 +159,7 @@ std::string cases_markdown(const std::vector<CaseRow>& rows, int threads,
        << deviation(m.L_norm, r.lube_L) << " | " << number(m.L_bulk_norm, "%.3f") << " | "
        << deviation(m.L_bulk_norm, r.lube_L) << " | " << number(m.H_norm, "%.3f") << " | "
        << number(r.lube_H, "%.2f") << " | " << deviation(m.H_norm, r.lube_H) << " | " << rest
-       << " | " << r.result.status << " |\n";
+       << " | " << r.result.status << (r.result.ended_at_rest ? " at rest" : "") << " |\n";
   }
   return md.str();
 }

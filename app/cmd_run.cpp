@@ -156,6 +156,7 @@ std::string summary_json(const scenario::CaseConfig& c, const scenario::RunResul
       .add("bulk_front_x", m.bulk_front_x)
       .add("L_bulk_norm", m.L_bulk_norm)
       .add("time_to_rest_s", r.time_to_rest)
+      .add("ended_at_rest", r.ended_at_rest)
       .add("failure_surface_angle_deg", r.failure_surface_angle_deg);
   if (stages) {
     // Paper Sec. 3.3: accelerating for [t] < 1, constant speed to 2, decelerating to 3, at rest.
@@ -385,6 +386,13 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
             ? ("from t = " + std::to_string(result.time_to_rest) + " s").c_str()
             : "not reached");
     console.line(buf);
+    if (result.ended_at_rest) {
+      std::snprintf(buf, sizeof buf,
+                    "ended at rest: still for case.stop_at_rest = %.4g s, before case.end_time = "
+                    "%.4g s",
+                    config.stop_at_rest, config.end_time);
+      console.line(buf);
+    }
     if (collapse && m.t_norm >= 1.0) {
       // A stage the run did not reach is "-".
       const auto value = [](double v) {

@@ -91,6 +91,10 @@ struct CaseConfig {
   CaseKind kind = CaseKind::column;
   int dimension = 2;
   double end_time = 1.0;  // s after release
+  // s: the run ends once the kinetic energy has stayed below output.rest_kinetic_energy for this
+  // long, counted from when a lifted gate clears the column's initial top (column_height /
+  // gate_speed after release; at once without a lifted gate). 0: the run goes to end_time.
+  double stop_at_rest = 0.0;
   double gravity = 9.81;  // m/s^2
   GeometryConfig geometry;
   FloorConfig floor;

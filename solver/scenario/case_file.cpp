@@ -247,6 +247,7 @@ CaseConfig read(const toml::table& root, const std::string& file) {
                                  : CaseKind::column;
     c.dimension = t.integer("dimension", 2, 2, 3);
     c.end_time = t.number("end_time", std::nullopt, 0.0, 1e4, true);
+    c.stop_at_rest = t.number("stop_at_rest", 0.0, 0.0, 1e4);
     c.gravity = t.number("gravity", 9.81, 0.0, 1e3);
     t.reject_unknown_keys();
   }

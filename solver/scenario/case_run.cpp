@@ -57,6 +57,15 @@ double closest_pair_check(const CaseConfig& config, const sph::Simulation<Dim>& 
   return ratio;
 }
 
+double gate_clear_time(const CaseConfig& config, bool has_gate) {
+  const GeometryConfig& g = config.geometry;
+  return has_gate && g.gate == GateMode::lift ? g.column_height / g.gate_speed : 0.0;
+}
+
+bool rest_held(double time, double last_moving, double gate_clear, double hold) {
+  return hold > 0.0 && time - std::max(last_moving, gate_clear) >= hold - 1e-12;
+}
+
 template <int Dim>
 RunResult run_case(const CaseConfig& config, sph::Simulation<Dim>& sim,
                    const BuiltScene<Dim>& built, const std::vector<RunObserver<Dim>*>& observers,
@@ -152,6 +161,12 @@ RunResult run_case(const CaseConfig& config, sph::Simulation<Dim>& sim,
         for (auto* o : observers) o->on_step(sim);
       }
     }
+    // case.stop_at_rest. The times it compares are in the checkpointed state or the case: a
+    // resumed run ends where the uninterrupted one does.
+    const double gate_clear = gate_clear_time(config, built.gate_wall >= 0);
+    auto rested_long_enough = [&] {
+      return rest_held(sim.time(), state.last_moving, gate_clear, config.stop_at_rest);
+    };
     while (!stopped && sim.time() < config.end_time - 1e-12) {
       sim.step();
       for (auto* o : observers) o->on_step(sim);
@@ -159,6 +174,10 @@ RunResult run_case(const CaseConfig& config, sph::Simulation<Dim>& sim,
       if (sim.time() >= state.next_output - 1e-12) output();
       if (sim.steps() % 64 == 0) report(false);
       stopped = after_step();
+      if (!stopped && rested_long_enough()) {
+        result.ended_at_rest = true;
+        break;
+      }
     }
     if (stopped) {
       result.status = "interrupted";

@@ -81,7 +81,8 @@ struct RunControl {
 struct RunResult {
   std::string status = "completed";  // or the reason the run stopped
   bool unstable = false;
-  bool interrupted = false;  // stopped on request after a checkpoint
+  bool interrupted = false;    // stopped on request after a checkpoint
+  bool ended_at_rest = false;  // case.stop_at_rest ended it before end_time
   ColumnMetrics final_metrics;
   double time_to_rest = -1.0;      // s after release; < 0: not at rest by the end
   double settling_residual = 0.0;  // kinetic energy / (M g Hi) at the end of stage 1
@@ -95,6 +96,15 @@ struct RunResult {
   std::string clumping;       // first output below sph.clumping_limit ("" when none)
   sph::StepTimings timings;
 };
+
+// When a lifted gate's bottom clears the column's initial top (s after release): column_height /
+// gate_speed; 0 for a removed gate or none.
+double gate_clear_time(const CaseConfig& config, bool has_gate);
+
+// Whether case.stop_at_rest = `hold` ends the run at `time`: still (the kinetic energy below the
+// rest threshold) since `last_moving`, and not counted before `gate_clear`, so that a column
+// standing behind the rising gate is not taken for a deposit. hold = 0: never.
+bool rest_held(double time, double last_moving, double gate_clear, double hold);
 
 template <int Dim>
 RunResult run_case(const CaseConfig& config, sph::Simulation<Dim>& sim,
