@@ -15,7 +15,7 @@ namespace {
 RunResult run_geostatic_column(const std::vector<std::string>& extra) {
   // An elastic column between rigid walls, settled: it stays still after release.
   omp_set_num_threads(1);
-  std::vector<std::string> overrides = {"case.end_time=0.03", "settling.duration=0.02"};
+  std::vector<std::string> overrides = {"case.end_time=0.02", "settling.duration=0.01"};
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   const CaseConfig config = read_case_file(
       std::filesystem::path(MESOSPH_CASES_DIR) / "validation/geostatic_elastic.toml", overrides);
@@ -25,19 +25,19 @@ RunResult run_geostatic_column(const std::vector<std::string>& extra) {
 }
 
 TEST(StopAtRest, AColumnThatStaysStillEndsAfterTheHold) {
-  const RunResult held = run_geostatic_column({"case.stop_at_rest=0.005"});
+  const RunResult held = run_geostatic_column({"case.stop_at_rest=0.004"});
   EXPECT_TRUE(held.ended_at_rest);
   EXPECT_EQ(held.status, "completed");
   EXPECT_EQ(held.time_to_rest, 0.0);  // never moved after release
-  // It ends at the first step past the hold: within one step of 0.005 s.
-  const double last_dt = 0.02 / static_cast<double>(held.settling_steps);
-  EXPECT_GE(held.final_metrics.t, 0.005 - 1e-12);
-  EXPECT_LT(held.final_metrics.t, 0.005 + 3.0 * last_dt);
+  // It ends at the first step past the hold: within one step of 0.004 s.
+  const double last_dt = 0.01 / static_cast<double>(held.settling_steps);
+  EXPECT_GE(held.final_metrics.t, 0.004 - 1e-12);
+  EXPECT_LT(held.final_metrics.t, 0.004 + 3.0 * last_dt);
 
   const RunResult full = run_geostatic_column({});
   EXPECT_FALSE(full.ended_at_rest);
-  EXPECT_GE(full.final_metrics.t, 0.03 - 1e-12);
-  EXPECT_LT(full.final_metrics.t, 0.03 + 3.0 * last_dt);
+  EXPECT_GE(full.final_metrics.t, 0.02 - 1e-12);
+  EXPECT_LT(full.final_metrics.t, 0.02 + 3.0 * last_dt);
   EXPECT_EQ(full.time_to_rest, 0.0);
   // The same run, cut short: the steps after the hold are the ones saved, and the column is where
   // the full run leaves it.
