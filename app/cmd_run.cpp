@@ -392,6 +392,17 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
                     "%.4g s",
                     config.stop_at_rest, config.end_time);
       console.line(buf);
+      if (probes) {
+        // The probes' times after the end are not in meso/: say which.
+        std::string missed;
+        for (const double t : config.probes.times) {
+          if (t <= m.t + 1e-12) continue;
+          char time[32];
+          std::snprintf(time, sizeof time, "%.4g", t);
+          missed += (missed.empty() ? "" : ", ") + std::string(time);
+        }
+        if (!missed.empty()) console.line("meso probes: t = " + missed + " s not reached");
+      }
     }
     if (collapse && m.t_norm >= 1.0) {
       // A stage the run did not reach is "-".

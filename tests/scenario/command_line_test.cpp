@@ -181,4 +181,27 @@ TEST(CommandLine, AnInitialStressTheRveCannotCarryIsBadInput) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+TEST(CommandLine, ARunThatEndsAtRestSaysSoAndNamesTheProbeTimesItMissed) {
+  // A wet column released at once stands (its capillary bridges hold it): with
+  // case.stop_at_rest = 0.01 s the run ends at t = 0.01 s, before the probes' 0.118 and 0.571 s.
+  const auto out = scratch("stop_at_rest");
+  const auto log = std::filesystem::temp_directory_path() / "mesosph_cli_stop_at_rest.log";
+  ASSERT_EQ(run_mesosph("run " MESOSPH_CASES_DIR "/collapse/cell500-plane-strain.toml --out " +
+                            out.string() +
+                            " --threads 1 --set micro.orientations=24 --set micro.water_content=0.1"
+                            " --set geometry.gate='\"remove\"' --set case.stop_at_rest=0.01"
+                            " --set output.particles=false",
+                        log),
+            0)
+      << read_text(log);
+  const std::string text = read_text(out / "log.txt");
+  EXPECT_NE(text.find("ended at rest: still for case.stop_at_rest = 0.01 s"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("meso probes: t = 0.118, 0.571 s not reached"), std::string::npos) << text;
+  const std::string summary = read_text(out / "summary.json");
+  EXPECT_NE(summary.find("\"ended_at_rest\": true"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"status\": \"completed\""), std::string::npos) << summary;
+  std::filesystem::remove_all(out);
+}
+
 }  // namespace
