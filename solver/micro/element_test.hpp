@@ -2,8 +2,8 @@
 // Element tests of one RVE: isotropic compression (with extension and recompression), drained
 // triaxial compression (lateral stress held by mixed control), drained plane-strain (biaxial)
 // compression, oedometric compression and simple shear under constant normal stress. Axis z is
-// the axial / normal direction; the biaxial test holds the strain along y at zero and the stress
-// along x at p0, as a plane-strain collapse does at its free face.
+// the axial / normal direction; the biaxial test holds the strain along y at zero, as a
+// plane-strain column holds its out-of-plane strain, and the stress along x at p0.
 
 #include <Eigen/Core>
 #include <cstdint>
