@@ -164,9 +164,6 @@ RunResult run_case(const CaseConfig& config, sph::Simulation<Dim>& sim,
     // case.stop_at_rest. The times it compares are in the checkpointed state or the case: a
     // resumed run ends where the uninterrupted one does.
     const double gate_clear = gate_clear_time(config, built.gate_wall >= 0);
-    auto rested_long_enough = [&] {
-      return rest_held(sim.time(), state.last_moving, gate_clear, config.stop_at_rest);
-    };
     while (!stopped && sim.time() < config.end_time - 1e-12) {
       sim.step();
       for (auto* o : observers) o->on_step(sim);
@@ -174,7 +171,7 @@ RunResult run_case(const CaseConfig& config, sph::Simulation<Dim>& sim,
       if (sim.time() >= state.next_output - 1e-12) output();
       if (sim.steps() % 64 == 0) report(false);
       stopped = after_step();
-      if (!stopped && rested_long_enough()) {
+      if (!stopped && rest_held(sim.time(), state.last_moving, gate_clear, config.stop_at_rest)) {
         result.ended_at_rest = true;
         break;
       }

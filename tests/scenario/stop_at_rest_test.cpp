@@ -29,7 +29,7 @@ TEST(StopAtRest, AColumnThatStaysStillEndsAfterTheHold) {
   EXPECT_TRUE(held.ended_at_rest);
   EXPECT_EQ(held.status, "completed");
   EXPECT_EQ(held.time_to_rest, 0.0);  // never moved after release
-  // It ends at the first step past the hold: within one step of 0.004 s.
+  // It ends at the first step past the hold, a step or so after 0.004 s.
   const double last_dt = 0.01 / static_cast<double>(held.settling_steps);
   EXPECT_GE(held.final_metrics.t, 0.004 - 1e-12);
   EXPECT_LT(held.final_metrics.t, 0.004 + 3.0 * last_dt);
