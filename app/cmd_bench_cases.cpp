@@ -49,7 +49,7 @@ struct CaseRow {
   double end_t_norm = 0.0;
   scenario::RunResult result;
   double rve_share = 0.0;       // stress update / the whole step loop
-  double deferred_share = 0.0;  // RVE updates the lazy rule deferred
+  double deferred_share = 0.0;  // RVE updates the lazy rules deferred
   double lube_L = NAN, lube_H = NAN;
 };
 

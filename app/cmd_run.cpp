@@ -232,11 +232,12 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
     std::snprintf(
         buf, sizeof buf,
         "3D-H RVE: %d meso-structures per particle, water content %.3g, lazy tolerance "
-        "%.3g, initial lateral ratio %.3f (oedometric K0 of the elastic RVE %.3f), wave speed "
-        "%.0f m/s",
+        "%.3g (stress-free RVEs: %s), initial lateral ratio %.3f (oedometric K0 of the elastic "
+        "RVE %.3f), wave speed %.0f m/s",
         rve->model().orientations().size(), rve->parameters().micro.water_content,
-        rve->parameters().lazy_tolerance, built.lateral_ratio, rve->oedometric_lateral_ratio(),
-        rve->wave_speed(rve->reference_density()));
+        rve->parameters().lazy_tolerance,
+        rve->parameters().lazy_open ? "wait for contact" : "every step", built.lateral_ratio,
+        rve->oedometric_lateral_ratio(), rve->wave_speed(rve->reference_density()));
     console.line(buf);
   }
   if (!resume) {
@@ -424,7 +425,7 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
     if (rve) {
       const double all = static_cast<double>(counts.updates + counts.deferred);
       std::snprintf(buf, sizeof buf,
-                    "3D-H: %.3g RVE updates, %.1f %% deferred by the lazy rule; stress update %s "
+                    "3D-H: %.3g RVE updates, %.1f %% deferred by the lazy rules; stress update %s "
                     "of %s",
                     static_cast<double>(counts.updates),
                     all > 0 ? 100.0 * static_cast<double>(counts.deferred) / all : 0.0,

@@ -102,6 +102,7 @@ void RveMaterial::restore(std::vector<micro::RveState> states, std::vector<Mat3>
                                   std::to_string(count));
   }
   states_ = std::move(states);
+  for (micro::RveState& s : states_) model_.refresh_free_strain(s);
   pending_strain_ = std::move(pending_strains);
   updates_.store(updates, std::memory_order_relaxed);
   deferred_.store(deferred_updates, std::memory_order_relaxed);
@@ -110,12 +111,18 @@ void RveMaterial::restore(std::vector<micro::RveState> states, std::vector<Mat3>
 void RveMaterial::update_stress(const StressUpdateInput& in, std::span<Mat3> stress) {
   const double p_wave = model_.elastic_moduli().p_wave();
   const double tolerance = parameters_.lazy_tolerance;
+  const bool lazy_open = parameters_.lazy_open;
   std::uint64_t done = 0, deferred = 0;
   for (std::size_t k = 0; k < stress.size(); ++k) {
     const std::size_t i = in.first_particle + k;
     micro::RveState& state = states_[i];
     Mat3& pending = pending_strain_[i];
     pending += in.strain_increment[k];
+    if (lazy_open && state.free_strain > 0.0 && pending.norm() < state.free_strain) {
+      stress[k] = model_.stress(state);  // zero: no contact can have closed
+      ++deferred;
+      continue;
+    }
     if (tolerance > 0.0) {
       const double change = p_wave * pending.cwiseAbs().maxCoeff();
       const double scale = std::max(

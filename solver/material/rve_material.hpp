@@ -6,7 +6,10 @@
 // The lazy update: the model is rate-independent, so an RVE whose strain accumulated since its
 // last update would change its stress by less than a tolerance (relative to its stress) may keep
 // its stress and keep accumulating; the deferred strain is applied in one later update, which only
-// coarsens the sub-steps of that particle.
+// coarsens the sub-steps of that particle. An RVE that carries no stress at all (every
+// meso-structure open, dry) has no stress to compare with; it defers instead while its
+// accumulated strain cannot close any contact (RveState::free_strain), which keeps its stress
+// exactly zero and again only coarsens its sub-steps.
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -36,6 +39,9 @@ struct RveMaterialParameters {
   // Deferral bound: the update is deferred while P_wave * max|accumulated strain| stays below
   // lazy_tolerance * max(|sigma|, 1 Pa). 0 switches the lazy update off.
   double lazy_tolerance = 1e-3;
+  // The lazy rule of stress-free RVEs: defer while the accumulated strain's Frobenius norm stays
+  // below RveState::free_strain. Independent of lazy_tolerance.
+  bool lazy_open = true;
   // Wave speed an RVE with no contributing meso-structure gives the CFL condition (see
   // OpenRveWaveSpeed).
   OpenRveWaveSpeed open_wave_speed = OpenRveWaveSpeed::at_reference_density;

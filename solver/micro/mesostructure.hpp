@@ -35,7 +35,31 @@ struct MesoSums {
   std::array<double, 6> virial{};
   double volume = 0.0;
   double active = 0.0;
+  // For the lazy rule of stress-free RVEs: the least closure gap of the meso-structures and
+  // their longest imposed length (r), both over orientations of non-zero weight.
+  double closure_gap = 0.0;
+  double longest_length = 0.0;
 };
+
+// How far (r) a meso-structure is from carrying stress: the opening its open hexagons must close
+// before it contributes to Eq. 17 (per meso-structure: both hexagons; per hexagon: either), and
+// the gaps of its pathological contacts (l < 2r). 0 or less where it contributes or may.
+inline __attribute__((always_inline)) double closure_gap(double a_ov1, double a_ov2, double b_ov1,
+                                                         double b_ov2, double ln, double lt,
+                                                         double lw, bool per_mesostructure) {
+  const double a_min = a_ov1 < a_ov2 ? a_ov1 : a_ov2;
+  const double b_min = b_ov1 < b_ov2 ? b_ov1 : b_ov2;
+  const double a_gap = a_min < 0.0 ? -a_min : 0.0;
+  const double b_gap = b_min < 0.0 ? -b_min : 0.0;
+  const double label_gap =
+      per_mesostructure ? (a_gap > b_gap ? a_gap : b_gap) : (a_gap < b_gap ? a_gap : b_gap);
+  const double shortest = ln < lt ? (ln < lw ? ln : lw) : (lt < lw ? lt : lw);
+  const double pathological_gap = shortest - 2.0;
+  return label_gap < pathological_gap ? label_gap : pathological_gap;
+}
+inline __attribute__((always_inline)) double longest_length(double ln, double lt, double lw) {
+  return ln > lt ? (ln > lw ? ln : lw) : (lt > lw ? lt : lw);
+}
 
 // Volume of the virgin meso-structure (d = 2r, alpha1 = alpha2 = alpha0), r^3:
 // (16/3) sin^2(alpha0) (3 + 2 cos(alpha0)) for the polyhedron.

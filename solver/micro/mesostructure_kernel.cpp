@@ -5,6 +5,10 @@
 // -fschedule-insns -fsched-pressure, which interleaves the two hexagons' dependency chains.
 
 #include "solver/micro/mesostructure.hpp"
+
+#include <algorithm>
+#include <limits>
+
 #include "solver/micro/rve.hpp"
 
 namespace mesosph::micro {
@@ -189,7 +193,10 @@ void advance_all(const OrientationSet& orientations, double* __restrict fields, 
     // reduction over all orientations: the sums do not depend on the layout.
     alignas(simd_alignment) double s0[meso_block] = {}, s1[meso_block] = {}, s2[meso_block] = {},
                                    s3[meso_block] = {}, s4[meso_block] = {}, s5[meso_block] = {},
-                                   vol[meso_block] = {}, act[meso_block] = {};
+                                   vol[meso_block] = {}, act[meso_block] = {},
+                                   longest[meso_block] = {};
+    alignas(simd_alignment) double gap[meso_block];
+    for (int m = 0; m < meso_block; ++m) gap[m] = std::numeric_limits<double>::infinity();
     for (int b = 0; b < blocks; ++b) {
       prefetch_ahead(b);
       MESOSPH_MESO_BLOCK_POINTERS
@@ -205,6 +212,14 @@ void advance_all(const OrientationSet& orientations, double* __restrict fields, 
         s5[m] += wm * (vnn * n5[m] + vtt * t5[m] + vww * w5[m]);
         vol[m] += wm * volume;
         act[m] += wm * 0.5 * (fa + fb);
+        // Padding orientations (zero weight) stay virgin, in contact: they must not count.
+        const double gap_m = closure_gap(ua.state.overlap_inclined, ua.state.overlap_vertical,
+                                         ub.state.overlap_inclined, ub.state.overlap_vertical, ln,
+                                         lt, lw, PerMesoLabel);
+        const double gap_counted = wm > 0.0 ? gap_m : gap[m];
+        gap[m] = gap_counted < gap[m] ? gap_counted : gap[m];
+        const double length_m = wm > 0.0 ? longest_length(ln, lt, lw) : 0.0;
+        longest[m] = length_m > longest[m] ? length_m : longest[m];
       }
     }
     const auto lanes = [](const double* lane) {
@@ -216,6 +231,8 @@ void advance_all(const OrientationSet& orientations, double* __restrict fields, 
                     0.5 * lanes(s3), 0.5 * lanes(s4), 0.5 * lanes(s5)};
     sums->volume = lanes(vol);
     sums->active = lanes(act);
+    sums->closure_gap = *std::min_element(gap, gap + meso_block);
+    sums->longest_length = *std::max_element(longest, longest + meso_block);
   } else {
     // Intermediate sub-steps: no stress assembly (hmodel.md section 10 needs it after the last
     // one only); the contribution arithmetic is dead code here and removed by the compiler.

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -31,6 +32,28 @@ Eigen::Matrix3d to_tension(const std::array<double, 6>& compression) {
 double mean_compression(const RveState& state) {
   return (state.stress_compression[0] + state.stress_compression[1] + state.stress_compression[2]) /
          3.0;
+}
+
+// The bound K of RveModel::closure_amplification. An open hexagon (N = T = 0) solves, with
+// rho = kt / kn, G = closure_g2, s = sin(alpha), c = cos(alpha) (hexagon.hpp):
+//   [3c, -d1 (2s + rho (G + s))] [x]   [dl_axis   ]
+//   [2s,  2 d1 c              ] [z] = [dl_lateral], y = dl_axis - 2c x + 2 d1 s z,
+// x and y the changes of d1 and d2. Its determinant is d1 D(s), D = 6 - (2 - 2 rho) s^2 +
+// 2 rho G s, and Cramer's rule with |dl| <= l_max |delta eps| gives
+//   |x| <= (4 + rho (G + 1)) l_max |delta eps| / D,
+//   |y| <= (1 + (18 + 2 rho (G + 1)) / D) l_max |delta eps|   (the larger),
+// with D at its least over -1 <= s <= 1. Returns infinity (no RVE is ever free) where D can
+// vanish. Table 1 (rho = 0.6, G = 1): D >= 4, K = 6.1.
+double open_hexagon_amplification(double kt_over_kn, double closure_g2) {
+  const double rho = kt_over_kn, quadratic = 2.0 * rho - 2.0, linear = 2.0 * rho * closure_g2;
+  const auto d = [&](double s) { return 6.0 + quadratic * s * s + linear * s; };
+  double least = std::min(d(-1.0), d(1.0));
+  if (quadratic > 0.0) {
+    const double vertex = -linear / (2.0 * quadratic);
+    if (vertex > -1.0 && vertex < 1.0) least = std::min(least, d(vertex));
+  }
+  if (!(least > 0.5)) return std::numeric_limits<double>::infinity();
+  return 1.0 + (18.0 + 2.0 * rho * (closure_g2 + 1.0)) / least;
 }
 
 }  // namespace
@@ -78,6 +101,8 @@ RveModel::RveModel(const MicroParameters& parameters,
   if (parameters_.water_content > 0.0) {
     capillary_ = std::make_shared<const CapillaryModel>(parameters_);
   }
+  closure_amplification_ =
+      open_hexagon_amplification(parameters_.kt_over_kn, constants_.hexagon.closure_g2);
   Frame identity;
   identity.n = Eigen::Vector3d::UnitX();
   identity.t = Eigen::Vector3d::UnitY();
@@ -255,6 +280,30 @@ void RveModel::finish(RveState& state, MesoSums sums) const {
   for (std::size_t c = 0; c < 6; ++c) state.stress_compression[c] = sums.virial[c] / sums.volume;
   state.mean_volume = sums.volume;
   state.active_fraction = sums.active;
+  state.free_strain = free_strain(sums.closure_gap, sums.longest_length);
+}
+
+double RveModel::free_strain(double closure_gap, double longest_length) const {
+  if (capillary_ || constants_.recreate_open_hexagons || !(closure_gap > 0.0)) return 0.0;
+  // The factor 2 leaves room for the geometry's change over the strain (the bound is that of
+  // one linear solve) and for the sub-steps' drift correction.
+  return closure_gap / (2.0 * closure_amplification_ * longest_length);
+}
+
+void RveModel::refresh_free_strain(RveState& state) const {
+  const bool per_meso = constants_.label_per_mesostructure != 0.0;
+  double gap = std::numeric_limits<double>::infinity(), longest = 0.0;
+  for (int m = 0; m < state.count; ++m) {
+    if (!(orientations_->weight(m) > 0.0)) continue;
+    const auto v = [&](MesoField f) { return state.value(f, m); };
+    const double ln = v(MesoField::l_n), lt = v(MesoField::l_t), lw = v(MesoField::l_w);
+    gap = std::min(
+        gap, closure_gap(v(MesoField::a_overlap_inclined), v(MesoField::a_overlap_vertical),
+                         v(MesoField::b_overlap_inclined), v(MesoField::b_overlap_vertical), ln, lt,
+                         lw, per_meso));
+    longest = std::max(longest, longest_length(ln, lt, lw));
+  }
+  state.free_strain = free_strain(gap, longest);
 }
 
 void RveModel::add_capillary_virial(const RveState& state, MesoSums& sums) const {
@@ -335,6 +384,7 @@ void RveModel::refresh(RveState& state) const {
     sums.active += w * 0.5 * (v.weight_a + v.weight_b);
   }
   finish(state, sums);
+  refresh_free_strain(state);
 }
 
 Eigen::Matrix3d RveModel::update(RveState& state, const Eigen::Matrix3d& strain_increment) const {

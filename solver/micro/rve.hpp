@@ -61,6 +61,11 @@ struct RveState {
   std::array<double, 6> stress_compression{};
   double mean_volume = 0.0;
   double active_fraction = 1.0;
+  // Strain (Frobenius norm) the RVE can take with no contact closing: it carries no stress and
+  // keeps none until that much strain has accumulated. 0 where any meso-structure contributes,
+  // may contribute, or where the bound does not apply (RveModel::free_strain). Recomputed from
+  // the fields, not checkpointed.
+  double free_strain = 0.0;
 
   double& at(MesoField f, int m) { return fields[meso_index(f, m)]; }
   double value(MesoField f, int m) const { return fields[meso_index(f, m)]; }
@@ -145,6 +150,18 @@ class RveModel {
 
   // Recomputes the cached averages of `state` from its fields (after loading a checkpoint).
   void refresh(RveState& state) const;
+  // Recomputes only state.free_strain, from the fields, to the bit as the update left it.
+  void refresh_free_strain(RveState& state) const;
+
+  // The strain an RVE with these closure sums can take before any contact can close (see
+  // RveState::free_strain): closure_gap / (2 K longest_length), K the bound below, 0 if the
+  // gap is not positive, the RVE is wet (its capillary bridges act across open gaps) or open
+  // hexagons are re-created from their lengths (another geometry update).
+  double free_strain(double closure_gap, double longest_length) const;
+  // K: an overlap of an open hexagon changes by at most K l_max |delta eps| in one linear solve
+  // of hexagon.hpp (rows 1-3 with N = T = 0; rve.cpp derives it), |delta eps| the Frobenius
+  // norm of the strain increment and l_max the meso-structure's longest imposed length.
+  double closure_amplification() const { return closure_amplification_; }
 
   std::vector<MesoProbe> probe(const RveState& state) const;
   MesoSummary summarise(const RveState& state) const;
@@ -169,6 +186,7 @@ class RveModel {
   double alpha0_ = 0.0;
   ElasticModuli moduli_;
   std::shared_ptr<const CapillaryModel> capillary_;
+  double closure_amplification_ = 0.0;
 };
 
 // Symmetric 3x3 <-> (xx, yy, zz, xy, xz, yz).

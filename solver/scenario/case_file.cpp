@@ -332,6 +332,7 @@ CaseConfig read(const toml::table& root, const std::string& file) {
     r.orientations = t.integer("orientations", 200, 12, 20000);
     r.seed = static_cast<std::uint64_t>(t.integer("seed", 1, 0, 1 << 30));
     r.lazy_tolerance = t.number("lazy_tolerance", 1e-3, 0.0, 1.0);
+    r.lazy_open = t.boolean("lazy_open", true);
     r.open_wave_speed = t.choice("open_wave_speed", "at_reference_density",
                                  {"at_reference_density", "at_density"}) == "at_density"
                             ? material::OpenRveWaveSpeed::at_density

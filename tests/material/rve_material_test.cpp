@@ -110,6 +110,49 @@ TEST(RveMaterial, LazyUpdateDefersSmallStrainsAndAppliesTheirSum) {
   EXPECT_EQ(lazy.deferred_updates(), static_cast<std::uint64_t>(deferred_before_update));
 }
 
+TEST(RveMaterial, AStressFreeRveWaitsUntilItsContactsCanCloseAndThenAppliesTheSum) {
+  // Opened by an isotropic extension of 1e-4, the RVE carries nothing. Increments of a tenth of
+  // its free strain are deferred (stress exactly zero) until their sum reaches it; the update
+  // that follows applies the sum, as an eager material does in one update.
+  RveMaterialParameters waits = small_rve(0.0), eager_parameters = small_rve(0.0);
+  eager_parameters.lazy_open = false;
+  RveMaterial lazy(waits), eager(eager_parameters);
+  const std::vector<Mat3> start(1, diagonal(-1000, -1000, -1000));
+  lazy.initialise(start);
+  eager.initialise(start);
+  std::vector<double> density = {lazy.reference_density()};
+  std::vector<Mat3> out(1), eager_out(1);
+  std::vector<Mat3> opening = {diagonal(1e-4, 1e-4, 1e-4)};
+  lazy.update_stress({opening, density, 0}, out);
+  eager.update_stress({opening, density, 0}, eager_out);
+  ASSERT_EQ(out[0].norm(), 0.0);
+  const double free = lazy.state(0).free_strain;
+  ASSERT_GT(free, 0.0);
+  EXPECT_EQ(free, eager.state(0).free_strain);  // the state is the same; only the rule differs
+  Mat3 de = Mat3::Zero();
+  de(0, 0) = -0.1 * free / std::sqrt(2.0), de(0, 1) = de(1, 0) = 0.05 * free;  // |de| = 0.1 free
+  int deferred = 0;
+  for (int k = 0; k < 20; ++k) {
+    const auto before = lazy.updates();
+    std::vector<Mat3> increment = {de};
+    lazy.update_stress({increment, density, 0}, out);
+    if (lazy.updates() > before) break;
+    ++deferred;
+    EXPECT_EQ(out[0].norm(), 0.0);
+  }
+  // |sum of k increments| = 0.1 k free stays below free for k <= 9 (rounding may take the
+  // tenth to the bound).
+  EXPECT_GE(deferred, 9);
+  EXPECT_LE(deferred, 10);
+  EXPECT_EQ(lazy.deferred_updates(), static_cast<std::uint64_t>(deferred));
+  std::vector<Mat3> sum = {static_cast<double>(deferred + 1) * de};
+  eager.update_stress({sum, density, 0}, eager_out);
+  for (std::size_t f = 0; f < lazy.state(0).fields.size(); ++f)
+    EXPECT_NEAR(lazy.state(0).fields[f], eager.state(0).fields[f], 1e-14) << f;
+  // Without the rule every increment is applied.
+  EXPECT_EQ(eager.deferred_updates(), 0u);
+}
+
 TEST(RveMaterial, AnRveWithNoContactGivesTheTimeStepTheReferenceWaveSpeed) {
   // At 1 kPa the contacts overlap by about 1e-6 r: an isotropic extension of 1e-4 opens every
   // meso-structure, and the RVE carries no stress and has no tangent.

@@ -6,9 +6,13 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "solver/material/rve_material.hpp"
 #include "tests/validation/validation_support.hpp"
 
 namespace mesosph::validation {
@@ -48,9 +52,11 @@ TEST(MultiscaleCollapse, CoarsePlaneStrainColumnRunsOutWithinStoredBounds) {
   const auto out = coarse_collapse({});
   ASSERT_FALSE(out.rows.empty());
   const auto& last = out.rows.back();
-  // Stored bounds, measured here: [L] = 1.595, [H] = 0.989. With so few orientations the run-out
-  // depends on the quadrature itself: the same case gave [L] = 1.344 with the set's polar axis
-  // along z instead of y, and 1.796 with 50 orientations; the bounds span that spread.
+  // Stored bounds, measured here: [L] = 1.595, [H] = 0.989 on an AVX-512 machine; 1.541 on an
+  // AVX2 one, and 1.741 there with stress-free RVEs waiting for contact (micro.lazy_open, the
+  // default). With so few orientations the run-out depends on the quadrature itself: the same
+  // case gave [L] = 1.344 with the set's polar axis along z instead of y, and 1.796 with 50
+  // orientations; the bounds span that spread.
   // (Lube 2005 gives [L] = 1.2 and [H] = 1.0 at a = 1.)
   EXPECT_GT(last.L_norm, 1.3);
   EXPECT_LT(last.L_norm, 2.1);
@@ -72,6 +78,58 @@ TEST(MultiscaleCollapse, RenewedMesostructuresKeepAStaticCoreAndShortenTheRunOut
   EXPECT_GT(last.L_norm, 1.0);
   EXPECT_LT(last.L_norm, 1.45);
   EXPECT_GT(last.H_norm, 0.99);
+}
+
+TEST(MultiscaleCollapse, StressFreeRvesThatWaitForContactSkipUpdatesNotPhysics) {
+  // micro.lazy_open (README, "The multi-scale coupling"): the coarse column to [t] = 3, where the
+  // flow is under way and most RVEs are open, with the rule and without it.
+  omp_set_num_threads(1);
+  struct Run {
+    double L_norm = 0.0, H_norm = 0.0, deferred_share = 0.0;
+    std::uint64_t steps = 0, updates = 0;
+  };
+  const auto run = [](bool lazy_open) {
+    const auto config = scenario::read_case_file(
+        std::filesystem::path(MESOSPH_CASES_DIR) / "collapse/cell500-plane-strain.toml",
+        {"micro.orientations=24", "output.particles=false", "case.end_time=0.3",
+         std::string("micro.lazy_open=") + (lazy_open ? "true" : "false")});
+    auto built = scenario::build_scene<2>(config);
+    sph::Simulation<2> sim(built.scene);
+    Recorder<2> recorder;
+    const scenario::RunResult result = scenario::run_case<2>(config, sim, built, {&recorder});
+    EXPECT_EQ(result.status, "completed");
+    const auto* rve = dynamic_cast<const material::RveMaterial*>(sim.scene().material.get());
+    Run r;
+    if (!rve || recorder.rows.empty()) return r;
+    r.L_norm = recorder.rows.back().L_norm;
+    r.H_norm = recorder.rows.back().H_norm;
+    r.steps = recorder.rows.back().step;
+    r.updates = rve->updates();
+    r.deferred_share = static_cast<double>(rve->deferred_updates()) /
+                       static_cast<double>(rve->updates() + rve->deferred_updates());
+    return r;
+  };
+  const Run waits = run(true), every_step = run(false);
+  std::printf(
+      "to [t] = 3: [L] %.4f and %.4f, [H] %.4f and %.4f, %llu and %llu RVE updates "
+      "(%.1f and %.1f %% deferred), with and without the rule\n",
+      waits.L_norm, every_step.L_norm, waits.H_norm, every_step.H_norm,
+      static_cast<unsigned long long>(waits.updates),
+      static_cast<unsigned long long>(every_step.updates), 100.0 * waits.deferred_share,
+      100.0 * every_step.deferred_share);
+  ASSERT_GT(every_step.L_norm, 0.1);  // the flow is under way
+  // The flow amplifies any rounding-level change: measured here, without the rule and with the
+  // stress-based lazy tolerance at 1e-4, 1e-3 and 1e-2, [L] at [t] = 3 is 0.5845, 0.5373 and
+  // 0.5465 (a spread of 8.8 %), and with the rule 0.5371, 0.5063 and 0.5602; with the seed 2
+  // 0.6898 and 0.685. The band is that spread: 0.5063 against 0.5373 here (-5.8 %).
+  EXPECT_NEAR(waits.L_norm, every_step.L_norm, 0.1 * every_step.L_norm);
+  EXPECT_NEAR(waits.H_norm, every_step.H_norm, 0.01);
+  EXPECT_NEAR(static_cast<double>(waits.steps), static_cast<double>(every_step.steps),
+              0.01 * static_cast<double>(every_step.steps));
+  // The stress-based rule alone defers a few per cent; the open RVEs' wait a quarter or more.
+  EXPECT_LT(every_step.deferred_share, 0.1);
+  EXPECT_GT(waits.deferred_share, 0.25);
+  EXPECT_LT(static_cast<double>(waits.updates), 0.8 * static_cast<double>(every_step.updates));
 }
 
 }  // namespace
