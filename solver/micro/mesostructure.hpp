@@ -35,10 +35,6 @@ struct MesoSums {
   std::array<double, 6> virial{};
   double volume = 0.0;
   double active = 0.0;
-  // For the lazy rule of stress-free RVEs: the least closure gap of the meso-structures and
-  // their longest imposed length (r), both over orientations of non-zero weight.
-  double closure_gap = 0.0;
-  double longest_length = 0.0;
 };
 
 // How far (r) a meso-structure is from carrying stress: the opening its open hexagons must close
@@ -60,6 +56,18 @@ inline __attribute__((always_inline)) double closure_gap(double a_ov1, double a_
 inline __attribute__((always_inline)) double longest_length(double ln, double lt, double lw) {
   return ln > lt ? (ln > lw ? ln : lw) : (lt > lw ? lt : lw);
 }
+
+// The least closure gap of an RVE's meso-structures and their longest imposed length (r), both
+// over orientations of non-zero weight: what the lazy rule of stress-free RVEs needs
+// (RveState::free_strain). A pass of its own over the fields, not a reduction in the update:
+// only an RVE left with no contributing meso-structure can have a positive gap, and the update
+// would otherwise pay for it in every RVE (mesostructure_kernel.cpp).
+struct ClosureReach {
+  double gap = 0.0;
+  double longest_length = 0.0;
+};
+ClosureReach closure_reach(const OrientationSet& orientations, const double* fields, int stride,
+                           bool per_mesostructure);
 
 // Volume of the virgin meso-structure (d = 2r, alpha1 = alpha2 = alpha0), r^3:
 // (16/3) sin^2(alpha0) (3 + 2 cos(alpha0)) for the polyhedron.

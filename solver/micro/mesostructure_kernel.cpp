@@ -193,10 +193,7 @@ void advance_all(const OrientationSet& orientations, double* __restrict fields, 
     // reduction over all orientations: the sums do not depend on the layout.
     alignas(simd_alignment) double s0[meso_block] = {}, s1[meso_block] = {}, s2[meso_block] = {},
                                    s3[meso_block] = {}, s4[meso_block] = {}, s5[meso_block] = {},
-                                   vol[meso_block] = {}, act[meso_block] = {},
-                                   longest[meso_block] = {};
-    alignas(simd_alignment) double gap[meso_block];
-    for (int m = 0; m < meso_block; ++m) gap[m] = std::numeric_limits<double>::infinity();
+                                   vol[meso_block] = {}, act[meso_block] = {};
     for (int b = 0; b < blocks; ++b) {
       prefetch_ahead(b);
       MESOSPH_MESO_BLOCK_POINTERS
@@ -212,14 +209,6 @@ void advance_all(const OrientationSet& orientations, double* __restrict fields, 
         s5[m] += wm * (vnn * n5[m] + vtt * t5[m] + vww * w5[m]);
         vol[m] += wm * volume;
         act[m] += wm * 0.5 * (fa + fb);
-        // Padding orientations (zero weight) stay virgin, in contact: they must not count.
-        const double gap_m = closure_gap(ua.state.overlap_inclined, ua.state.overlap_vertical,
-                                         ub.state.overlap_inclined, ub.state.overlap_vertical, ln,
-                                         lt, lw, PerMesoLabel);
-        const double gap_counted = wm > 0.0 ? gap_m : gap[m];
-        gap[m] = gap_counted < gap[m] ? gap_counted : gap[m];
-        const double length_m = wm > 0.0 ? longest_length(ln, lt, lw) : 0.0;
-        longest[m] = length_m > longest[m] ? length_m : longest[m];
       }
     }
     const auto lanes = [](const double* lane) {
@@ -231,8 +220,6 @@ void advance_all(const OrientationSet& orientations, double* __restrict fields, 
                     0.5 * lanes(s3), 0.5 * lanes(s4), 0.5 * lanes(s5)};
     sums->volume = lanes(vol);
     sums->active = lanes(act);
-    sums->closure_gap = *std::min_element(gap, gap + meso_block);
-    sums->longest_length = *std::max_element(longest, longest + meso_block);
   } else {
     // Intermediate sub-steps: no stress assembly (hmodel.md section 10 needs it after the last
     // one only); the contribution arithmetic is dead code here and removed by the compiler.
@@ -252,6 +239,40 @@ void advance_all(const OrientationSet& orientations, double* __restrict fields, 
 }
 
 }  // namespace
+
+ClosureReach closure_reach(const OrientationSet& orientations, const double* fields, int stride,
+                           bool per_mesostructure) {
+  constexpr auto offset = [](MesoField f) { return static_cast<int>(f) * meso_block; };
+  const double* const weight_all = orientations.weights();
+  alignas(simd_alignment) double gap[meso_block], longest[meso_block] = {};
+  for (int m = 0; m < meso_block; ++m) gap[m] = std::numeric_limits<double>::infinity();
+  const int blocks = stride / meso_block;
+  for (int b = 0; b < blocks; ++b) {
+    const double* __restrict const base =
+        fields + static_cast<std::ptrdiff_t>(b) * meso_block_doubles;
+    const double* __restrict const l_n = base + offset(MesoField::l_n);
+    const double* __restrict const l_t = base + offset(MesoField::l_t);
+    const double* __restrict const l_w = base + offset(MesoField::l_w);
+    const double* __restrict const a_ov1 = base + offset(MesoField::a_overlap_inclined);
+    const double* __restrict const a_ov2 = base + offset(MesoField::a_overlap_vertical);
+    const double* __restrict const b_ov1 = base + offset(MesoField::b_overlap_inclined);
+    const double* __restrict const b_ov2 = base + offset(MesoField::b_overlap_vertical);
+    const double* __restrict const weight =
+        weight_all + static_cast<std::ptrdiff_t>(b) * meso_block;
+#pragma omp simd simdlen(8)
+    for (int m = 0; m < meso_block; ++m) {
+      // Padding orientations (zero weight) stay virgin, in contact: they must not count.
+      const double gap_m = closure_gap(a_ov1[m], a_ov2[m], b_ov1[m], b_ov2[m], l_n[m], l_t[m],
+                                       l_w[m], per_mesostructure);
+      const double gap_counted = weight[m] > 0.0 ? gap_m : gap[m];
+      gap[m] = gap_counted < gap[m] ? gap_counted : gap[m];
+      const double length_m = weight[m] > 0.0 ? longest_length(l_n[m], l_t[m], l_w[m]) : 0.0;
+      longest[m] = length_m > longest[m] ? length_m : longest[m];
+    }
+  }
+  return {*std::min_element(gap, gap + meso_block),
+          *std::max_element(longest, longest + meso_block)};
+}
 
 void advance_mesostructures(const OrientationSet& orientations, double* fields, int stride,
                             const std::array<double, 6>& strain_compression,

@@ -280,30 +280,35 @@ void RveModel::finish(RveState& state, MesoSums sums) const {
   for (std::size_t c = 0; c < 6; ++c) state.stress_compression[c] = sums.virial[c] / sums.volume;
   state.mean_volume = sums.volume;
   state.active_fraction = sums.active;
-  state.free_strain = free_strain(sums.closure_gap, sums.longest_length);
+  // A contributing meso-structure has both contacts of a hexagon closed (hexagon.hpp), so a
+  // gap of zero: only an RVE with no active share can have a free strain.
+  if (sums.active == 0.0) {
+    refresh_free_strain(state);
+  } else {
+    state.free_strain = 0.0;
+  }
+}
+
+bool RveModel::has_free_strain_bound() const {
+  // Renewed meso-structures are virgin, in contact: under renew_failed no gap is ever positive.
+  return !capillary_ && !constants_.recreate_open_hexagons && !constants_.renew_failed;
 }
 
 double RveModel::free_strain(double closure_gap, double longest_length) const {
-  if (capillary_ || constants_.recreate_open_hexagons || !(closure_gap > 0.0)) return 0.0;
+  if (!has_free_strain_bound() || !(closure_gap > 0.0)) return 0.0;
   // The factor 2 leaves room for the geometry's change over the strain (the bound is that of
   // one linear solve) and for the sub-steps' drift correction.
   return closure_gap / (2.0 * closure_amplification_ * longest_length);
 }
 
 void RveModel::refresh_free_strain(RveState& state) const {
-  const bool per_meso = constants_.label_per_mesostructure != 0.0;
-  double gap = std::numeric_limits<double>::infinity(), longest = 0.0;
-  for (int m = 0; m < state.count; ++m) {
-    if (!(orientations_->weight(m) > 0.0)) continue;
-    const auto v = [&](MesoField f) { return state.value(f, m); };
-    const double ln = v(MesoField::l_n), lt = v(MesoField::l_t), lw = v(MesoField::l_w);
-    gap = std::min(
-        gap, closure_gap(v(MesoField::a_overlap_inclined), v(MesoField::a_overlap_vertical),
-                         v(MesoField::b_overlap_inclined), v(MesoField::b_overlap_vertical), ln, lt,
-                         lw, per_meso));
-    longest = std::max(longest, longest_length(ln, lt, lw));
+  if (!has_free_strain_bound()) {
+    state.free_strain = 0.0;
+    return;
   }
-  state.free_strain = free_strain(gap, longest);
+  const ClosureReach reach = closure_reach(*orientations_, state.fields.data(), state.stride,
+                                           constants_.label_per_mesostructure != 0.0);
+  state.free_strain = free_strain(reach.gap, reach.longest_length);
 }
 
 void RveModel::add_capillary_virial(const RveState& state, MesoSums& sums) const {
@@ -384,7 +389,6 @@ void RveModel::refresh(RveState& state) const {
     sums.active += w * 0.5 * (v.weight_a + v.weight_b);
   }
   finish(state, sums);
-  refresh_free_strain(state);
 }
 
 Eigen::Matrix3d RveModel::update(RveState& state, const Eigen::Matrix3d& strain_increment) const {

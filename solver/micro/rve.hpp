@@ -155,9 +155,11 @@ class RveModel {
 
   // The strain an RVE with these closure sums can take before any contact can close (see
   // RveState::free_strain): closure_gap / (2 K longest_length), K the bound below, 0 if the
-  // gap is not positive, the RVE is wet (its capillary bridges act across open gaps) or open
-  // hexagons are re-created from their lengths (another geometry update).
+  // gap is not positive, the RVE is wet (its capillary bridges act across open gaps), open
+  // hexagons are re-created from their lengths (another geometry update) or failed ones renewed.
   double free_strain(double closure_gap, double longest_length) const;
+  // Whether the bound applies at all: dry, and neither re-created nor renewed hexagons.
+  bool has_free_strain_bound() const;
   // K: an overlap of an open hexagon changes by at most K l_max |delta eps| in one linear solve
   // of hexagon.hpp (rows 1-3 with N = T = 0; rve.cpp derives it), |delta eps| the Frobenius
   // norm of the strain increment and l_max the meso-structure's longest imposed length.

@@ -3,12 +3,14 @@
 // promises: an RVE with stress has none; an opened one keeps exactly zero stress under any strain
 // of that size (and twice it, the bound's own margin), in random directions and after paths that
 // leave its hexagons at different angles; the bound is not vacuous (a compression some fifty
-// times larger closes contacts again); it is recomputed from the fields to the bit.
+// times larger closes contacts again); the vectorised pass agrees with one orientation at a time.
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "solver/micro/mesostructure.hpp"
@@ -107,29 +109,49 @@ TEST(FreeStrain, ACompressionFiftyTimesLargerClosesContacts) {
   }
 }
 
-TEST(FreeStrain, IsRecomputedFromTheFieldsToTheBit) {
+TEST(FreeStrain, IsTheReachOfEveryWeightedMesostructure) {
+  // The update's free strain is the vectorised pass over the blocks (closure_reach), its
+  // padding lanes masked by their zero weight; here it is recomputed one orientation at a time.
+  // 60 orientations leave a partly filled last block.
   const RveModel model(MicroParameters{}, grid(60));
+  ASSERT_NE(model.orientations().size() % meso_block, 0);
   for (const Eigen::Matrix3d& path : opening_paths()) {
-    RveState state = opened(model, path, 1e-3);
-    const double after_update = state.free_strain;
-    ASSERT_GT(after_update, 0.0);
-    state.free_strain = 0.0;
-    model.refresh_free_strain(state);
-    EXPECT_EQ(state.free_strain, after_update);
+    const RveState state = opened(model, path, 1e-3);
+    ASSERT_GT(state.free_strain, 0.0);
+    double gap = std::numeric_limits<double>::infinity(), longest = 0.0;
+    for (int m = 0; m < state.count; ++m) {
+      const auto v = [&](MesoField f) { return state.value(f, m); };
+      const double ln = v(MesoField::l_n), lt = v(MesoField::l_t), lw = v(MesoField::l_w);
+      gap = std::min(
+          gap, closure_gap(v(MesoField::a_overlap_inclined), v(MesoField::a_overlap_vertical),
+                           v(MesoField::b_overlap_inclined), v(MesoField::b_overlap_vertical), ln,
+                           lt, lw, true));
+      longest = std::max(longest, longest_length(ln, lt, lw));
+    }
+    EXPECT_EQ(state.free_strain, model.free_strain(gap, longest));
+    RveState refreshed = state;
+    refreshed.free_strain = 0.0;
+    model.refresh_free_strain(refreshed);
+    EXPECT_EQ(refreshed.free_strain, state.free_strain);
   }
 }
 
-TEST(FreeStrain, WetRvesAndRecreatedHexagonsHaveNone) {
-  // Capillary bridges pull across open gaps, and re-created hexagons follow another update.
+TEST(FreeStrain, WetRvesAndRecreatedOrRenewedHexagonsHaveNone) {
+  // Capillary bridges pull across open gaps, re-created hexagons follow another update, and
+  // renewed meso-structures are back in contact.
   MicroParameters wet;
   wet.water_content = 0.1;
   MicroParameters recreate;
   recreate.reactivation = Reactivation::recreate_from_lengths;
-  for (const MicroParameters& parameters : {wet, recreate}) {
+  MicroParameters renew;
+  renew.reactivation = Reactivation::renew_failed;
+  for (const MicroParameters& parameters : {wet, recreate, renew}) {
     const RveModel model(parameters, grid(60));
+    EXPECT_FALSE(model.has_free_strain_bound());
     const RveState state = opened(model, Eigen::Matrix3d::Identity() / std::sqrt(3.0), 1e-2);
     EXPECT_EQ(state.free_strain, 0.0);
   }
+  EXPECT_TRUE(RveModel(MicroParameters{}, grid(60)).has_free_strain_bound());
 }
 
 TEST(FreeStrain, TheGapIsTheOpeningTheLabelNeedsClosed) {
