@@ -27,11 +27,12 @@ class ScopedTimer {
 };
 
 // Eq. 6: Monaghan's artificial viscosity, acting only between approaching particles.
+// Without a branch: half the pairs approach, in no order a predictor could learn, and phi = 0
+// gives the receding ones exactly zero.
 inline double artificial_viscosity(const SphParameters& p, double h, double v_dot_x, double r2,
                                    double c_ij, double rho_ij) {
-  if (v_dot_x >= 0.0) return 0.0;
   const double guard = p.viscosity_epsilon * h;
-  const double phi = h * v_dot_x / (r2 + guard * guard);
+  const double phi = h * (v_dot_x < 0.0 ? v_dot_x : 0.0) / (r2 + guard * guard);
   return (-p.viscosity_alpha * c_ij * phi + p.viscosity_beta * phi * phi) / rho_ij;
 }
 
