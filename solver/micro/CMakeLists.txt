@@ -17,6 +17,11 @@ target_link_libraries(mesosph_micro PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIV
 set_source_files_properties(
   ${CMAKE_CURRENT_SOURCE_DIR}/mesostructure_kernel.cpp PROPERTIES COMPILE_OPTIONS
   "-fno-trapping-math;-funroll-loops;-fschedule-insns;-fsched-pressure;-fira-region=one")
+# The capillary bridges' labels (RveModel::add_capillary_virial) are selects on a comparison
+# per meso-structure; under GCC's default trapping semantics they are not if-converted without
+# AVX-512's masks, and the loop stays scalar on AVX2. Same results bit for bit.
+set_source_files_properties(
+  ${CMAKE_CURRENT_SOURCE_DIR}/rve.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
 if(MESOSPH_VEC_REPORT)
   set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/mesostructure_kernel.cpp APPEND PROPERTY
                COMPILE_OPTIONS "-fopt-info-vec-optimized")
