@@ -22,6 +22,10 @@ set_source_files_properties(
 # AVX-512's masks, and the loop stays scalar on AVX2. Same results bit for bit.
 set_source_files_properties(
   ${CMAKE_CURRENT_SOURCE_DIR}/rve.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
+# The capillary bridges' block: without errno, the square roots of its first loop are one vector
+# instruction instead of a call each, and the loop vectorises. Same results bit for bit.
+set_source_files_properties(
+  ${CMAKE_CURRENT_SOURCE_DIR}/capillary.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 if(MESOSPH_VEC_REPORT)
   set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/mesostructure_kernel.cpp APPEND PROPERTY
                COMPILE_OPTIONS "-fopt-info-vec-optimized")
