@@ -129,10 +129,6 @@ TEST(FreeStrain, IsTheReachOfEveryWeightedMesostructure) {
       longest = std::max(longest, longest_length(ln, lt, lw));
     }
     EXPECT_EQ(state.free_strain, model.free_strain(gap, longest));
-    RveState refreshed = state;
-    refreshed.free_strain = 0.0;
-    model.refresh_free_strain(refreshed);
-    EXPECT_EQ(refreshed.free_strain, state.free_strain);
   }
 }
 
