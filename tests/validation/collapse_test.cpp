@@ -118,11 +118,13 @@ TEST(MultiscaleCollapse, StressFreeRvesThatWaitForContactSkipUpdatesNotPhysics) 
       static_cast<unsigned long long>(every_step.updates), 100.0 * waits.deferred_share,
       100.0 * every_step.deferred_share);
   ASSERT_GT(every_step.L_norm, 0.1);  // the flow is under way
-  // The flow amplifies any rounding-level change: measured here, without the rule and with the
-  // stress-based lazy tolerance at 1e-4, 1e-3 and 1e-2, [L] at [t] = 3 is 0.5845, 0.5373 and
-  // 0.5465 (a spread of 8.8 %), and with the rule 0.5371, 0.5063 and 0.5602; with the seed 2
-  // 0.6898 and 0.685. The band is that spread: 0.5063 against 0.5373 here (-5.8 %).
-  EXPECT_NEAR(waits.L_norm, every_step.L_norm, 0.1 * every_step.L_norm);
+  // The flow amplifies any rounding-level change: the column fails at a bifurcation, and the
+  // farthest of its 100 particles is one particle. Measured with micro.seed = 1 to 4, with and
+  // without the rule, on two builds whose pair sums differ only in rounding: [L] at [t] = 3
+  // spans 0.506-0.690 (mean 0.617 with the rule, 0.611 without), the rule moves a run by -0.032
+  // to +0.089, and rounding alone moves the same run by up to 0.109 (+21 %). The band is 1.5
+  // lattice spacings (one spacing is dx / Li = 0.1 in [L]), beyond that.
+  EXPECT_NEAR(waits.L_norm, every_step.L_norm, 0.15);
   EXPECT_NEAR(waits.H_norm, every_step.H_norm, 0.01);
   EXPECT_NEAR(static_cast<double>(waits.steps), static_cast<double>(every_step.steps),
               0.01 * static_cast<double>(every_step.steps));
