@@ -28,12 +28,15 @@ class ScopedTimer {
 
 // Eq. 6: Monaghan's artificial viscosity, acting only between approaching particles.
 // Without a branch: half the pairs approach, in no order a predictor could learn, and phi = 0
-// gives the receding ones exactly zero.
+// gives the receding ones exactly zero. With u = h v.x and d = r^2 + (eps h)^2, phi = u / d and
+// Pi = (-alpha c phi + beta phi^2) / rho = u (beta u - alpha c d) / (d^2 rho): one division, where
+// the two dependent ones of the textbook form were the pair loop's longest latency.
 inline double artificial_viscosity(const SphParameters& p, double h, double v_dot_x, double r2,
                                    double c_ij, double rho_ij) {
   const double guard = p.viscosity_epsilon * h;
-  const double phi = h * (v_dot_x < 0.0 ? v_dot_x : 0.0) / (r2 + guard * guard);
-  return (-p.viscosity_alpha * c_ij * phi + p.viscosity_beta * phi * phi) / rho_ij;
+  const double u = h * (v_dot_x < 0.0 ? v_dot_x : 0.0);
+  const double d = r2 + guard * guard;
+  return u * (p.viscosity_beta * u - p.viscosity_alpha * c_ij * d) / (d * d * rho_ij);
 }
 
 // Fills `list` particle by particle, in blocks that the threads take in turn: visit(k, pairs)
@@ -299,6 +302,7 @@ void Simulation<Dim>::gather_material_state() {
   sorted_.mass.resize(n);
   sorted_.density.resize(n);
   sorted_.volume.resize(n);
+  sorted_.inverse_density.resize(n);
   sorted_.sound_speed.resize(n);
   sorted_.time_step_speed.resize(n);
   sorted_.stress.resize(n);
@@ -310,6 +314,7 @@ void Simulation<Dim>::gather_material_state() {
     sorted_.mass[k] = p.mass[i];
     sorted_.density[k] = p.density[i];
     sorted_.volume[k] = p.mass[i] / p.density[i];
+    sorted_.inverse_density[k] = 1.0 / p.density[i];
     sorted_.sound_speed[k] = scene_.material->wave_speed(p.density[i]);
     sorted_.time_step_speed[k] = scene_.material->time_step_wave_speed(i, p.density[i]);
     sorted_.stress[k] = p.stress[i].template topLeftCorner<Dim, Dim>();
@@ -329,6 +334,7 @@ void Simulation<Dim>::extrapolate_wall_state() {
   sw.mass.resize(m);
   sw.density.resize(m);
   sw.volume.resize(m);
+  sw.inverse_density.resize(m);
   sw.kernel_sum.resize(m);
   sw.stress.resize(m);
   sw.wetted.resize(m);
@@ -383,6 +389,7 @@ void Simulation<Dim>::extrapolate_wall_state() {
     sw.density[s] = w.density[k];
     sw.mass[s] = w.density[k] * w.volume;
     sw.volume[s] = sw.mass[s] / w.density[k];
+    sw.inverse_density[s] = 1.0 / w.density[k];
     sw.stress[s] = w.stress[k].template topLeftCorner<Dim, Dim>();
   }
 }
@@ -457,6 +464,7 @@ void Simulation<Dim>::compute_accelerations() {
         const Vec<Dim> xi = positions[k];
         const Vec<Dim> vi = sorted_.velocity[k];
         const double rho_i = sorted_.density[k];
+        const double inv_rho_i = sorted_.inverse_density[k];
         const double c_i = sorted_.sound_speed[k];
         const Mat<Dim> sigma_i = sorted_.stress[k];
 
@@ -476,12 +484,15 @@ void Simulation<Dim>::compute_accelerations() {
         // One pair term of Eq. 5: m_j [(sigma_i + sigma_j) / (rho_i rho_j) - Pi_ij I] grad_i W.
         // The paper writes +Pi_ij; with tension-positive stress the viscous pressure enters with
         // a minus.
+        // 1 / (rho_i rho_j) as the product of the particles' inverses: no division per pair.
         auto pair = [&](const Vec<Dim>& x_ij, double r2, double dw, const Vec<Dim>& vj, double m_j,
-                        double rho_j, const Mat<Dim>& sigma_j, double c_j) -> Vec<Dim> {
+                        double rho_j, double inv_rho_j, const Mat<Dim>& sigma_j,
+                        double c_j) -> Vec<Dim> {
           const Vec<Dim> grad = x_ij * dw;
           const double pi_ij = artificial_viscosity(sph, h, (vi - vj).dot(x_ij), r2,
                                                     0.5 * (c_i + c_j), 0.5 * (rho_i + rho_j));
-          return m_j * (((sigma_i + sigma_j) / (rho_i * rho_j)) * grad - pi_ij * grad);
+          const Vec<Dim> stress_term = (sigma_i + sigma_j) * grad;
+          return (m_j * (inv_rho_i * inv_rho_j)) * stress_term - (m_j * pi_ij) * grad;
         };
 
         // W'/r of all pairs first, in a loop that vectorises.
@@ -495,7 +506,8 @@ void Simulation<Dim>::compute_accelerations() {
           pairs.add(j, dw);
           acceleration +=
               pair(xi - positions[j], hit_r2[q], dw, sorted_.velocity[j], sorted_.mass[j],
-                   sorted_.density[j], sorted_.stress[j], sorted_.sound_speed[j]);
+                   sorted_.density[j], sorted_.inverse_density[j], sorted_.stress[j],
+                   sorted_.sound_speed[j]);
         }
         pairs.close_particle();
         double coulomb_push = 0.0;
@@ -505,7 +517,8 @@ void Simulation<Dim>::compute_accelerations() {
           const double dw = kernel_.derivative_over_r(std::sqrt(r2));
           wall_pairs.add(s, dw);
           const Vec<Dim> f =
-              pair(x_ij, r2, dw, sw.velocity[s], sw.mass[s], sw.density[s], sw.stress[s], c_i);
+              pair(x_ij, r2, dw, sw.velocity[s], sw.mass[s], sw.density[s],
+                   sw.inverse_density[s], sw.stress[s], c_i);
           acceleration += f;
           const Wall<Dim>& wall = scene_.walls[w.wall[active_wall_index_[wall_order[s]]]];
           if (wall.friction == WallFriction::coulomb) coulomb_push += f.dot(wall.normal);

@@ -132,6 +132,7 @@ class Simulation {
   struct SortedMaterial {
     std::vector<Vec<Dim>> velocity;
     std::vector<double> mass, density, volume, sound_speed;  // volume = m / rho
+    std::vector<double> inverse_density;  // 1 / rho: the momentum pairs multiply, not divide
     // The wave speed of the particle's CFL condition: sound_speed, or less where the material
     // knows the particle's tangent is softer (Material::time_step_wave_speed). The viscosity of
     // Eq. 6 keeps sound_speed.
@@ -142,6 +143,7 @@ class Simulation {
   struct SortedWall {
     std::vector<Vec<Dim>> velocity;
     std::vector<double> mass, density, volume, kernel_sum;
+    std::vector<double> inverse_density;
     std::vector<Mat<Dim>> stress;
     std::vector<std::uint8_t> wetted;
   };
