@@ -338,6 +338,7 @@ void Simulation<Dim>::extrapolate_wall_state() {
   sw.kernel_sum.resize(m);
   sw.stress.resize(m);
   sw.wetted.resize(m);
+  sw.coulomb_normal.resize(m);
   const auto& wn = wall_neighbours_;
   const std::ptrdiff_t walls = static_cast<std::ptrdiff_t>(m);
 #pragma omp parallel for schedule(dynamic, 256)
@@ -367,6 +368,8 @@ void Simulation<Dim>::extrapolate_wall_state() {
     }
     const Wall<Dim>& wall = scene_.walls[w.wall[k]];
     w.wetted[k] = sw.wetted[s] = 1;
+    sw.coulomb_normal[s] =
+        wall.friction == WallFriction::coulomb ? wall.normal : Vec<Dim>(Vec<Dim>::Zero());
     const Vec<Dim> v = sum_velocity / sum_w;
     const bool no_slip = wall.friction == WallFriction::no_slip;
     // Free slip mirrors the normal velocity relative to the wall and keeps the tangential one;
@@ -424,7 +427,6 @@ template <int Dim>
 void Simulation<Dim>::compute_accelerations() {
   ScopedTimer timer(timings_.interactions);
   auto& p = scene_.particles;
-  const auto& w = scene_.wall_particles;
   const auto& sph = scene_.sph;
   const double h = kernel_.smoothing_length();
   const double radius = kernel_.support_radius();
@@ -432,7 +434,6 @@ void Simulation<Dim>::compute_accelerations() {
   extrapolate_wall_state();
   const auto order = material_cells_.order();
   const auto positions = material_cells_.sorted_positions();
-  const auto wall_order = wall_cells_.order();
   const auto wall_positions = wall_cells_.sorted_positions();
   const auto& sw = sorted_wall_;
   const std::size_t n = p.size();
@@ -520,8 +521,7 @@ void Simulation<Dim>::compute_accelerations() {
               pair(x_ij, r2, dw, sw.velocity[s], sw.mass[s], sw.density[s],
                    sw.inverse_density[s], sw.stress[s], c_i);
           acceleration += f;
-          const Wall<Dim>& wall = scene_.walls[w.wall[active_wall_index_[wall_order[s]]]];
-          if (wall.friction == WallFriction::coulomb) coulomb_push += f.dot(wall.normal);
+          coulomb_push += f.dot(sw.coulomb_normal[s]);
         });
         wall_pairs.close_particle();
         const std::uint32_t i = order[k];

@@ -146,6 +146,9 @@ class Simulation {
     std::vector<double> inverse_density;
     std::vector<Mat<Dim>> stress;
     std::vector<std::uint8_t> wetted;
+    // The wall's normal where its friction is Coulomb's, zero elsewhere: the pair loop sums the
+    // push on Coulomb walls without looking the wall up.
+    std::vector<Vec<Dim>> coulomb_normal;
   };
   SortedMaterial sorted_;
   SortedWall sorted_wall_;
