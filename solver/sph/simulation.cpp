@@ -505,10 +505,9 @@ void Simulation<Dim>::compute_accelerations() {
           const std::uint32_t j = hit[q];
           const double dw = hit_dw[q];
           pairs.add(j, dw);
-          acceleration +=
-              pair(xi - positions[j], hit_r2[q], dw, sorted_.velocity[j], sorted_.mass[j],
-                   sorted_.density[j], sorted_.inverse_density[j], sorted_.stress[j],
-                   sorted_.sound_speed[j]);
+          acceleration += pair(xi - positions[j], hit_r2[q], dw, sorted_.velocity[j],
+                               sorted_.mass[j], sorted_.density[j], sorted_.inverse_density[j],
+                               sorted_.stress[j], sorted_.sound_speed[j]);
         }
         pairs.close_particle();
         double coulomb_push = 0.0;
@@ -517,9 +516,8 @@ void Simulation<Dim>::compute_accelerations() {
           const Vec<Dim> x_ij = xi - wall_positions[s];
           const double dw = kernel_.derivative_over_r(std::sqrt(r2));
           wall_pairs.add(s, dw);
-          const Vec<Dim> f =
-              pair(x_ij, r2, dw, sw.velocity[s], sw.mass[s], sw.density[s],
-                   sw.inverse_density[s], sw.stress[s], c_i);
+          const Vec<Dim> f = pair(x_ij, r2, dw, sw.velocity[s], sw.mass[s], sw.density[s],
+                                  sw.inverse_density[s], sw.stress[s], c_i);
           acceleration += f;
           coulomb_push += f.dot(sw.coulomb_normal[s]);
         });
