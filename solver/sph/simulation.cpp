@@ -234,9 +234,10 @@ void Simulation<Dim>::find_material_candidates(double search_radius) {
     const Vec<Dim> xi = positions[k];
     material_cells_.for_each_candidate_range(xi, [&](std::uint32_t first, std::uint32_t last) {
       for (std::uint32_t j = first; j < last; ++j)
-        if (j != k && (xi - positions[j]).squaredNorm() < r2_search) pairs.add(j, 0.0);
+        if (j > k && (xi - positions[j]).squaredNorm() < r2_search) pairs.add(j, 0.0);
     });
   });
+  material_pairs_.assign(material_candidates_, positions.size());
 }
 
 template <int Dim>
@@ -436,16 +437,21 @@ void Simulation<Dim>::compute_accelerations() {
   const auto positions = material_cells_.sorted_positions();
   const auto wall_positions = wall_cells_.sorted_positions();
   const auto& sw = sorted_wall_;
+  const auto& pairs = material_pairs_;
+  const std::uint32_t* second = pairs.seconds();
   const std::size_t n = p.size();
-  material_pairs_.resize(n);
   wall_pairs_.resize(n);
-  const std::ptrdiff_t blocks = static_cast<std::ptrdiff_t>(material_pairs_.block_count());
+  pair_dw_.resize(pairs.slot_count());
+  second_acceleration_.resize(pairs.slot_count());
+  own_acceleration_.resize(n);
+  coulomb_push_.resize(n);
+  const std::ptrdiff_t blocks = static_cast<std::ptrdiff_t>(wall_pairs_.block_count());
 
   const double r2_max = radius * radius;
 
   // The time step's maxima are taken along the way (max is exact in any order).
   double max_signal = 0.0, max_acceleration = 0.0;
-#pragma omp parallel reduction(max : max_signal, max_acceleration)
+#pragma omp parallel reduction(max : max_signal)
   {
     // Candidates of the particle at hand: the scan keeps every candidate and advances only past
     // those within the support, so that the misses (1 in 6 of a cell scan, fewer with the
@@ -454,10 +460,7 @@ void Simulation<Dim>::compute_accelerations() {
     std::vector<double> hit_r2, hit_dw;
 #pragma omp for schedule(dynamic, 1)
     for (std::ptrdiff_t b = 0; b < blocks; ++b) {
-      PairList::Block& pairs = material_pairs_.block(b);
       PairList::Block& wall_pairs = wall_pairs_.block(b);
-      const PairList::Block& candidate_block = material_candidates_.block(b);
-      pairs.clear();
       wall_pairs.clear();
       const std::size_t begin = b * PairList::kBlockSize;
       const std::size_t end = std::min(begin + PairList::kBlockSize, n);
@@ -469,73 +472,95 @@ void Simulation<Dim>::compute_accelerations() {
         const double c_i = sorted_.sound_speed[k];
         const Mat<Dim> sigma_i = sorted_.stress[k];
 
+        const std::uint32_t s_begin = pairs.first_begin(k), s_end = pairs.first_begin(k + 1);
         std::size_t hits = 0;
-        const std::span<const std::uint32_t> candidates = candidate_block.neighbours(k - begin);
-        if (hit.size() < candidates.size()) {
-          hit.resize(2 * candidates.size());
+        if (hit.size() < s_end - s_begin) {
+          hit.resize(2 * (s_end - s_begin));
           hit_r2.resize(hit.size());
         }
-        for (const std::uint32_t j : candidates) {
-          const double r2 = (xi - positions[j]).squaredNorm();
-          hit[hits] = j;
+        for (std::uint32_t s = s_begin; s < s_end; ++s) {
+          const double r2 = (xi - positions[second[s]]).squaredNorm();
+          hit[hits] = s;
           hit_r2[hits] = r2;
           hits += r2 < r2_max;
         }
 
-        // One pair term of Eq. 5: m_j [(sigma_i + sigma_j) / (rho_i rho_j) - Pi_ij I] grad_i W.
-        // The paper writes +Pi_ij; with tension-positive stress the viscous pressure enters with
-        // a minus.
-        // 1 / (rho_i rho_j) as the product of the particles' inverses: no division per pair.
-        auto pair = [&](const Vec<Dim>& x_ij, double r2, double dw, const Vec<Dim>& vj, double m_j,
+        // One pair term of Eq. 5 without the partner's mass m_j:
+        // [(sigma_i + sigma_j) / (rho_i rho_j) - Pi_ij I] grad_i W. It enters particle i's sum
+        // times m_j and particle j's times -m_i (grad_j W_ji = -grad_i W_ij, and Pi_ij is
+        // symmetric). The paper writes +Pi_ij; with tension-positive stress the viscous pressure
+        // enters with a minus. 1 / (rho_i rho_j) as the product of the particles' inverses: no
+        // division per pair.
+        auto term = [&](const Vec<Dim>& x_ij, double r2, double dw, const Vec<Dim>& vj,
                         double rho_j, double inv_rho_j, const Mat<Dim>& sigma_j,
                         double c_j) -> Vec<Dim> {
           const Vec<Dim> grad = x_ij * dw;
           const double pi_ij = artificial_viscosity(sph, h, (vi - vj).dot(x_ij), r2,
                                                     0.5 * (c_i + c_j), 0.5 * (rho_i + rho_j));
           const Vec<Dim> stress_term = (sigma_i + sigma_j) * grad;
-          return (m_j * (inv_rho_i * inv_rho_j)) * stress_term - (m_j * pi_ij) * grad;
+          return (inv_rho_i * inv_rho_j) * stress_term - pi_ij * grad;
         };
 
         // W'/r of all pairs first, in a loop that vectorises.
         if (hit_dw.size() < hits) hit_dw.resize(hit.size());
         for (std::size_t q = 0; q < hits; ++q) hit_dw[q] = kernel_.derivative_over_r_sq(hit_r2[q]);
+        const double m_i = sorted_.mass[k];
+        // The slots of the misses hold zeros.
+        std::fill(pair_dw_.begin() + s_begin, pair_dw_.begin() + s_end, 0.0);
+        std::fill(second_acceleration_.begin() + s_begin, second_acceleration_.begin() + s_end,
+                  Vec<Dim>::Zero());
 
         Vec<Dim> acceleration = Vec<Dim>::Zero();
         for (std::size_t q = 0; q < hits; ++q) {
-          const std::uint32_t j = hit[q];
+          const std::uint32_t s = hit[q];
+          const std::uint32_t j = second[s];
           const double dw = hit_dw[q];
-          pairs.add(j, dw);
-          acceleration += pair(xi - positions[j], hit_r2[q], dw, sorted_.velocity[j],
-                               sorted_.mass[j], sorted_.density[j], sorted_.inverse_density[j],
-                               sorted_.stress[j], sorted_.sound_speed[j]);
+          const Vec<Dim> t =
+              term(xi - positions[j], hit_r2[q], dw, sorted_.velocity[j], sorted_.density[j],
+                   sorted_.inverse_density[j], sorted_.stress[j], sorted_.sound_speed[j]);
+          pair_dw_[s] = dw;
+          second_acceleration_[s] = m_i * t;
+          acceleration += sorted_.mass[j] * t;
         }
-        pairs.close_particle();
         double coulomb_push = 0.0;
         material_wall_candidates_.block(b).for_each(k - begin, [&](std::uint32_t s, double r2) {
           if (!sw.wetted[s]) return;
           const Vec<Dim> x_ij = xi - wall_positions[s];
           const double dw = kernel_.derivative_over_r(std::sqrt(r2));
           wall_pairs.add(s, dw);
-          const Vec<Dim> f = pair(x_ij, r2, dw, sw.velocity[s], sw.mass[s], sw.density[s],
-                                  sw.inverse_density[s], sw.stress[s], c_i);
+          const Vec<Dim> f = sw.mass[s] * term(x_ij, r2, dw, sw.velocity[s], sw.density[s],
+                                               sw.inverse_density[s], sw.stress[s], c_i);
           acceleration += f;
           coulomb_push += f.dot(sw.coulomb_normal[s]);
         });
         wall_pairs.close_particle();
-        const std::uint32_t i = order[k];
-        p.acceleration[i] = acceleration + scene_.gravity;
+        own_acceleration_[k] = acceleration;
+        coulomb_push_[k] = coulomb_push;
         // The viscous part of Monaghan's (1992) signal speed, 0.6 alpha c, bounds it from below:
         // where a particle's own tangent is softer than its viscosity's c (an open RVE), the
         // viscous term can be the one that limits the step.
         const double c_cfl = std::max(sorted_.time_step_speed[k], 0.6 * sph.viscosity_alpha * c_i);
         max_signal = std::max(max_signal, c_cfl + vi.norm());
-        max_acceleration = std::max(max_acceleration, p.acceleration[i].norm());
-        // The wall's push swings with every elastic wave; Coulomb friction takes its mean over a
-        // few wave crossings of the kernel (relaxation time 20 h / c).
-        const double relax = steps_ == 0 ? 1.0 : std::min(1.0, last_dt_ * c_i / (20.0 * h));
-        p.wall_normal_acceleration[i] += relax * (coulomb_push - p.wall_normal_acceleration[i]);
       }
     }
+  }
+
+  // Each particle adds the terms of the pairs where it is the second, by ascending first.
+  const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) reduction(max : max_acceleration)
+  for (std::ptrdiff_t pk = 0; pk < count; ++pk) {
+    const std::size_t k = static_cast<std::size_t>(pk);
+    Vec<Dim> acceleration = own_acceleration_[k];
+    for (std::uint32_t e = pairs.second_begin(k); e < pairs.second_begin(k + 1); ++e)
+      acceleration -= second_acceleration_[pairs.slot(e)];
+    const std::uint32_t i = order[k];
+    p.acceleration[i] = acceleration + scene_.gravity;
+    max_acceleration = std::max(max_acceleration, p.acceleration[i].norm());
+    // The wall's push swings with every elastic wave; Coulomb friction takes its mean over a
+    // few wave crossings of the kernel (relaxation time 20 h / c).
+    const double c_i = sorted_.sound_speed[k];
+    const double relax = steps_ == 0 ? 1.0 : std::min(1.0, last_dt_ * c_i / (20.0 * h));
+    p.wall_normal_acceleration[i] += relax * (coulomb_push_[k] - p.wall_normal_acceleration[i]);
   }
   max_signal_speed_ = max_signal;
   max_acceleration_ = max_acceleration;
@@ -545,19 +570,20 @@ template <int Dim>
 void Simulation<Dim>::compute_deformation_rates() {
   // Continuity (Eq. 5, first line) and L = grad v = sum_j V_j (v_j - v_i) (x) grad_i W, from the
   // velocities after the kick: the wave equations are then integrated symplectically. The pairs
-  // are those of the momentum pass (the positions have not moved since).
+  // and W'/r are those of the momentum pass (the positions have not moved since): each particle
+  // takes its own slots, then those where it is the second.
   ScopedTimer timer(timings_.interactions);
   auto& p = scene_.particles;
   const auto order = material_cells_.order();
   const auto positions = material_cells_.sorted_positions();
   const auto wall_positions = wall_cells_.sorted_positions();
   const auto& sw = sorted_wall_;
+  const auto& pairs = material_pairs_;
   const std::size_t n = p.size();
   extrapolate_wall_velocity();
-  const std::ptrdiff_t blocks = static_cast<std::ptrdiff_t>(material_pairs_.block_count());
+  const std::ptrdiff_t blocks = static_cast<std::ptrdiff_t>(wall_pairs_.block_count());
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::ptrdiff_t b = 0; b < blocks; ++b) {
-    const PairList::Block& pairs = material_pairs_.block(b);
     const PairList::Block& wall_pairs = wall_pairs_.block(b);
     const std::size_t begin = b * PairList::kBlockSize;
     const std::size_t end = std::min(begin + PairList::kBlockSize, n);
@@ -575,9 +601,13 @@ void Simulation<Dim>::compute_deformation_rates() {
         const Vec<Dim> dv = v_j * v_ij;
         for (int c = 0; c < Dim; ++c) velocity_gradient.col(c) -= grad[c] * dv;
       };
-      pairs.for_each(k - begin, [&](std::uint32_t j, double dw) {
+      const auto material = [&](std::uint32_t j, double dw) {
         pair(positions[j], dw, sorted_.velocity[j], sorted_.mass[j], sorted_.volume[j]);
-      });
+      };
+      for (std::uint32_t s = pairs.first_begin(k); s < pairs.first_begin(k + 1); ++s)
+        material(pairs.second(s), pair_dw_[s]);
+      for (std::uint32_t e = pairs.second_begin(k); e < pairs.second_begin(k + 1); ++e)
+        material(pairs.first(e), pair_dw_[pairs.slot(e)]);
       wall_pairs.for_each(k - begin, [&](std::uint32_t s, double dw) {
         pair(wall_positions[s], dw, sw.velocity[s], sw.mass[s], sw.volume[s]);
       });

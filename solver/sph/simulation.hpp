@@ -9,6 +9,7 @@
 #include "solver/sph/cell_list.hpp"
 #include "solver/sph/kernel.hpp"
 #include "solver/sph/pair_list.hpp"
+#include "solver/sph/symmetric_pairs.hpp"
 #include "solver/sph/scene.hpp"
 
 namespace mesosph::sph {
@@ -120,7 +121,8 @@ class Simulation {
   bool walls_changed_ = true;
   // Verlet candidates (sph.neighbour_skin): every pair within 2h + skin at the last search, by
   // material particle in the cell list's order, in the order a scan of its cells visits them;
-  // material-material as sorted material indices, material-wall as sorted wall indices.
+  // material-material as sorted material indices j > k (each pair once, material_pairs_ below),
+  // material-wall as sorted wall indices.
   PairList material_candidates_, wall_candidates_;  // weights unused
   std::vector<Vec<Dim>> searched_position_;         // positions at the last search, original order
   bool candidates_valid_ = false;
@@ -154,8 +156,15 @@ class Simulation {
   SortedWall sorted_wall_;
   // Positions do not change between the momentum and the continuity pass: the pairs (and W'/r)
   // the first finds serve the second, and the wall's kernel values serve its second extrapolation.
-  PairList material_pairs_;  // material-material, weight W'(r)/r
-  PairList wall_pairs_;      // material-wall, weight W'(r)/r
+  // The material-material pairs are the candidates, each once. The momentum pass writes per
+  // slot W'(r)/r (0 beyond the support) and the second particle's share of the pair term, which
+  // that particle gathers.
+  SymmetricPairs material_pairs_;
+  std::vector<double> pair_dw_;
+  std::vector<Vec<Dim>> second_acceleration_;
+  std::vector<Vec<Dim>> own_acceleration_;  // own slots and wall pairs, sorted order
+  std::vector<double> coulomb_push_;        // the Coulomb walls' push, sorted order
+  PairList wall_pairs_;                     // material-wall, weight W'(r)/r
   // The material-wall pairs are found once per step, from the material's side (a scan from each
   // of the far more numerous dummies mostly finds nothing): by material particle with weight
   // r^2, and the same pairs by wall particle, material in ascending sorted order (the order a
