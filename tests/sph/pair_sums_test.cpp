@@ -6,11 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 
-#include "solver/material/linear_elastic.hpp"
 #include "solver/sph/kernel.hpp"
 #include "solver/sph/simulation.hpp"
+#include "tests/support/free_block.hpp"
 
 namespace mesosph::sph {
 namespace {
@@ -22,34 +21,8 @@ namespace {
 class StepSums : public ::testing::TestWithParam<double> {};
 
 TEST_P(StepSums, EqualEquationFiveOverEveryOrderedPair) {
-  Scene<3> scene;
-  scene.sph.spacing = 0.01;
+  Scene<3> scene = testing::free_block<3>(17, 9, 9);
   scene.sph.neighbour_skin = GetParam();
-  scene.sph.viscosity_alpha = 0.5;
-  scene.sph.viscosity_beta = 0.5;
-  scene.material =
-      std::make_shared<material::LinearElastic>(material::ElasticParameters{2000.0, 1e6, 0.3});
-  std::mt19937 rng(17);
-  std::uniform_real_distribution<double> jitter(-0.002, 0.002), speed(-0.5, 0.5), s(-2000, 2000);
-  const int n = 9;
-  auto& p = scene.particles;
-  p.resize(static_cast<std::size_t>(n * n * n));
-  std::size_t k = 0;
-  for (int c = 0; c < n; ++c)
-    for (int b = 0; b < n; ++b)
-      for (int a = 0; a < n; ++a, ++k) {
-        p.position[k] = p.initial_position[k] =
-            Vec<3>(a * 0.01 + jitter(rng), b * 0.01 + jitter(rng), c * 0.01 + jitter(rng));
-        p.velocity[k] = Vec<3>(speed(rng), speed(rng), speed(rng));
-        Mat3 st;
-        st << s(rng), s(rng), s(rng), 0, s(rng), s(rng), 0, 0, s(rng);
-        p.stress[k] = 0.5 * (st + st.transpose());
-        p.density[k] = 2000.0 * (1.0 + 0.01 * jitter(rng) / 0.002);
-        p.mass[k] = 2000.0 * std::pow(0.01, 3);
-        p.id[k] = static_cast<std::int64_t>(k);
-      }
-  scene.domain_min = Vec<3>::Constant(-10.0);
-  scene.domain_max = Vec<3>::Constant(10.0);
   const ParticleSet<3> before = scene.particles;
   const SphParameters sph = scene.sph;
   const auto material = scene.material;
