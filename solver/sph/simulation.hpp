@@ -9,8 +9,8 @@
 #include "solver/sph/cell_list.hpp"
 #include "solver/sph/kernel.hpp"
 #include "solver/sph/pair_list.hpp"
-#include "solver/sph/symmetric_pairs.hpp"
 #include "solver/sph/scene.hpp"
+#include "solver/sph/symmetric_pairs.hpp"
 
 namespace mesosph::sph {
 
