@@ -8,7 +8,6 @@ namespace mesosph::sph {
 
 void SymmetricPairs::assign(const PairList& forward, std::size_t particles) {
   const std::size_t n = particles;
-  particles_ = n;
   begin_.resize(n + 1);
   begin_[0] = 0;
   for (std::size_t k = 0; k < n; ++k) {

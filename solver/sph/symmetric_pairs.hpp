@@ -18,7 +18,6 @@ class SymmetricPairs {
   // particle) into slots and builds the transpose.
   void assign(const PairList& forward, std::size_t particles);
 
-  std::size_t particles() const { return particles_; }
   std::size_t slot_count() const { return second_.size(); }
 
   // Slots [first_begin(k), first_begin(k + 1)) are the pairs (k, second(s)), second(s) > k.
@@ -33,7 +32,6 @@ class SymmetricPairs {
   std::uint32_t slot(std::uint32_t e) const { return transposed_slot_[e]; }
 
  private:
-  std::size_t particles_ = 0;
   std::vector<std::uint32_t> begin_;             // particles + 1
   std::vector<std::uint32_t> second_;            // per slot
   std::vector<std::uint32_t> transposed_begin_;  // particles + 1
