@@ -37,6 +37,19 @@ struct MesoSums {
   double active = 0.0;
 };
 
+// The share of one block of meso_block orientations in MesoSums::volume and ::active, for the
+// wait of open blocks (RveState::blocks).
+struct BlockSums {
+  double volume = 0.0;
+  double active = 0.0;
+};
+
+// Blocks [first, first + count) of an RVE's state (count < 0: to the end).
+struct BlockRange {
+  int first = 0;
+  int count = -1;
+};
+
 // How far (r) a meso-structure is from carrying stress: the opening its open hexagons must close
 // before it contributes to Eq. 17 (per meso-structure: both hexagons; per hexagon: either), and
 // the gaps of its pathological contacts (l < 2r). 0 or less where it contributes or may.
@@ -67,20 +80,23 @@ struct ClosureReach {
   double longest_length = 0.0;
 };
 ClosureReach closure_reach(const OrientationSet& orientations, const double* fields, int stride,
-                           bool per_mesostructure);
+                           bool per_mesostructure, BlockRange range = {});
 
 // Volume of the virgin meso-structure (d = 2r, alpha1 = alpha2 = alpha0), r^3:
 // (16/3) sin^2(alpha0) (3 + 2 cos(alpha0)) for the polyhedron.
 double virgin_volume(double alpha0, double volume_polyhedron);
 
 // One sub-step for every meso-structure of an RVE (fields: see RveState, blocked by meso_index,
-// `stride` orientations).
+// `stride` orientations), or of the blocks in `range`.
 // strain_compression: compression-positive strain increment (xx, yy, zz, xy, xz, yz), tensor
-// components. If `sums` is not null, the stress sums after the step are written there.
+// components. If `sums` is not null, the stress sums (over the range) after the step are written
+// there, and if `block_sums` is not null as well, each block's share in them at block_sums[b],
+// b the block's index in the state.
 // This is the hot loop; it lives in mesostructure_kernel.cpp (compiled for vectorisation).
 void advance_mesostructures(const OrientationSet& orientations, double* fields, int stride,
                             const std::array<double, 6>& strain_compression,
-                            const MesoConstants& constants, MesoSums* sums);
+                            const MesoConstants& constants, MesoSums* sums, BlockRange range = {},
+                            BlockSums* block_sums = nullptr);
 
 // Love-Weber read-out of one meso-structure from its fields (scalar; same arithmetic as the
 // kernel's assembly). Outputs are compression-positive, local frame.

@@ -53,7 +53,8 @@ inline __attribute__((always_inline)) HexagonUpdate renewed(const HexagonUpdate 
 // arithmetic in every lane.
 template <bool Assemble, bool PerMesoLabel, bool Polyhedron, bool Recreate, bool Renew>
 void advance_all(const OrientationSet& orientations, double* __restrict fields, int stride,
-                 const std::array<double, 6>& e, const MesoConstants& k, MesoSums* sums) {
+                 const std::array<double, 6>& e, const MesoConstants& k, MesoSums* sums,
+                 BlockRange range, BlockSums* block_sums) {
   // Offsets of the fields inside one block of the state (see meso_index).
   constexpr auto offset = [](MesoField f) { return static_cast<int>(f) * meso_block; };
   // Frame products as named pointers: an array of pointers would be reloaded from memory every
@@ -173,14 +174,15 @@ void advance_all(const OrientationSet& orientations, double* __restrict fields, 
   const double* __restrict const w5 = w5_all + first;                                           \
   const double* __restrict const weight = weight_all + first;
 
-  const int blocks = stride / meso_block;
+  const int first_block = range.first;
+  const int end_block = range.count < 0 ? stride / meso_block : range.first + range.count;
   // The state is one sequential stream, but the hardware prefetcher stops at every 4 KB page
   // (five blocks) and has to retrain, so on its own a single stream keeps few misses in flight:
   // without the software prefetch the blocked layout is 1.8 times slower out of cache than the
   // field-major one. Write intent, as every line is written back. The last block is asked for
   // again near the end rather than reading past the particle's state.
   const auto prefetch_ahead = [&](int b) {
-    const int ahead = b + prefetch_blocks < blocks ? b + prefetch_blocks : blocks - 1;
+    const int ahead = b + prefetch_blocks < end_block ? b + prefetch_blocks : end_block - 1;
     const double* const block = fields + static_cast<std::ptrdiff_t>(ahead) * meso_block_doubles;
     for (int line = 0; line < meso_block_doubles; line += meso_block) {
       __builtin_prefetch(block + line, 1);
@@ -194,7 +196,15 @@ void advance_all(const OrientationSet& orientations, double* __restrict fields, 
     alignas(simd_alignment) double s0[meso_block] = {}, s1[meso_block] = {}, s2[meso_block] = {},
                                    s3[meso_block] = {}, s4[meso_block] = {}, s5[meso_block] = {},
                                    vol[meso_block] = {}, act[meso_block] = {};
-    for (int b = 0; b < blocks; ++b) {
+    // The block's own shares, for BlockSums: stored, not summed, so that the totals' arithmetic
+    // is the same with and without them.
+    alignas(simd_alignment) double block_vol[meso_block], block_act[meso_block];
+    const auto lanes = [](const double* lane) {
+      double total = 0.0;
+      for (int m = 0; m < meso_block; ++m) total += lane[m];
+      return total;
+    };
+    for (int b = first_block; b < end_block; ++b) {
       prefetch_ahead(b);
       MESOSPH_MESO_BLOCK_POINTERS
 #pragma omp simd simdlen(8)
@@ -207,15 +217,15 @@ void advance_all(const OrientationSet& orientations, double* __restrict fields, 
         s3[m] += wm * (vnn * n3[m] + vtt * t3[m] + vww * w3[m]);
         s4[m] += wm * (vnn * n4[m] + vtt * t4[m] + vww * w4[m]);
         s5[m] += wm * (vnn * n5[m] + vtt * t5[m] + vww * w5[m]);
-        vol[m] += wm * volume;
-        act[m] += wm * 0.5 * (fa + fb);
+        const double volume_share = wm * volume;
+        const double active_share = wm * 0.5 * (fa + fb);
+        vol[m] += volume_share;
+        act[m] += active_share;
+        block_vol[m] = volume_share;
+        block_act[m] = active_share;
       }
+      if (block_sums != nullptr) block_sums[b] = {lanes(block_vol), lanes(block_act)};
     }
-    const auto lanes = [](const double* lane) {
-      double total = 0.0;
-      for (int m = 0; m < meso_block; ++m) total += lane[m];
-      return total;
-    };
     sums->virial = {lanes(s0),       lanes(s1),       lanes(s2),
                     0.5 * lanes(s3), 0.5 * lanes(s4), 0.5 * lanes(s5)};
     sums->volume = lanes(vol);
@@ -223,7 +233,7 @@ void advance_all(const OrientationSet& orientations, double* __restrict fields, 
   } else {
     // Intermediate sub-steps: no stress assembly (hmodel.md section 10 needs it after the last
     // one only); the contribution arithmetic is dead code here and removed by the compiler.
-    for (int b = 0; b < blocks; ++b) {
+    for (int b = first_block; b < end_block; ++b) {
       prefetch_ahead(b);
       MESOSPH_MESO_BLOCK_POINTERS
 #pragma omp simd simdlen(8)
@@ -241,13 +251,13 @@ void advance_all(const OrientationSet& orientations, double* __restrict fields, 
 }  // namespace
 
 ClosureReach closure_reach(const OrientationSet& orientations, const double* fields, int stride,
-                           bool per_mesostructure) {
+                           bool per_mesostructure, BlockRange range) {
   constexpr auto offset = [](MesoField f) { return static_cast<int>(f) * meso_block; };
   const double* const weight_all = orientations.weights();
   alignas(simd_alignment) double gap[meso_block], longest[meso_block] = {};
   for (int m = 0; m < meso_block; ++m) gap[m] = std::numeric_limits<double>::infinity();
-  const int blocks = stride / meso_block;
-  for (int b = 0; b < blocks; ++b) {
+  const int end_block = range.count < 0 ? stride / meso_block : range.first + range.count;
+  for (int b = range.first; b < end_block; ++b) {
     const double* __restrict const base =
         fields + static_cast<std::ptrdiff_t>(b) * meso_block_doubles;
     const double* __restrict const l_n = base + offset(MesoField::l_n);
@@ -276,17 +286,18 @@ ClosureReach closure_reach(const OrientationSet& orientations, const double* fie
 
 void advance_mesostructures(const OrientationSet& orientations, double* fields, int stride,
                             const std::array<double, 6>& strain_compression,
-                            const MesoConstants& constants, MesoSums* sums) {
+                            const MesoConstants& constants, MesoSums* sums, BlockRange range,
+                            BlockSums* block_sums) {
   const bool per_meso = constants.label_per_mesostructure != 0.0;
   const bool polyhedron = constants.volume_polyhedron != 0.0;
   const auto run = [&]<bool PerMeso, bool Poly>() {
     const auto with = [&]<bool Recreate, bool Renew>() {
       if (sums != nullptr) {
-        advance_all<true, PerMeso, Poly, Recreate, Renew>(orientations, fields, stride,
-                                                          strain_compression, constants, sums);
+        advance_all<true, PerMeso, Poly, Recreate, Renew>(
+            orientations, fields, stride, strain_compression, constants, sums, range, block_sums);
       } else {
-        advance_all<false, PerMeso, Poly, Recreate, Renew>(orientations, fields, stride,
-                                                           strain_compression, constants, nullptr);
+        advance_all<false, PerMeso, Poly, Recreate, Renew>(
+            orientations, fields, stride, strain_compression, constants, nullptr, range, nullptr);
       }
     };
     if (constants.recreate_open_hexagons) {
