@@ -95,6 +95,7 @@ std::string hex(std::uint64_t v) {
 struct RveCounts {
   int mesostructures = 0;
   std::uint64_t updates = 0, deferred = 0;
+  std::uint64_t block_updates = 0, block_waits = 0;  // blocks of meso-structures in the updates
 };
 
 #ifdef MESOSPH_HAVE_VIZ
@@ -141,6 +142,8 @@ std::string summary_json(const scenario::CaseConfig& c, const scenario::RunResul
       .add("mesostructures_per_particle", rve.mesostructures)
       .add("rve_updates", rve.updates)
       .add("rve_deferred_updates", rve.deferred)
+      .add("rve_block_updates", rve.block_updates)
+      .add("rve_block_waits", rve.block_waits)
       .add("threads", threads)
       .add("steps", r.steps)
       .add("settling_steps", r.settling_steps)
@@ -232,11 +235,12 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
     std::snprintf(
         buf, sizeof buf,
         "3D-H RVE: %d meso-structures per particle, water content %.3g, lazy tolerance "
-        "%.3g (stress-free RVEs: %s), initial lateral ratio %.3f (oedometric K0 of the elastic "
-        "RVE %.3f), wave speed %.0f m/s",
+        "%.3g (stress-free RVEs: %s; open blocks of meso-structures: %s), initial lateral ratio "
+        "%.3f (oedometric K0 of the elastic RVE %.3f), wave speed %.0f m/s",
         rve->model().orientations().size(), rve->parameters().micro.water_content,
         rve->parameters().lazy_tolerance,
-        rve->parameters().lazy_open ? "wait for contact" : "every step", built.lateral_ratio,
+        rve->parameters().lazy_open ? "wait for contact" : "every step",
+        rve->model().blocks_wait() ? "wait for contact" : "every update", built.lateral_ratio,
         rve->oedometric_lateral_ratio(), rve->wave_speed(rve->reference_density()));
     console.line(buf);
   }
@@ -274,7 +278,7 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
     // as they were at the checkpoint.
     scenario::restore_simulation(sim, resume->section("simulation"), resume->file);
     scenario::restore_material(*sim.mutable_scene().material, resume->section("material"),
-                               resume->file);
+                               resume->file, resume->header.version);
     resumed_loop = scenario::decode_loop_state(resume->section("run_loop"), resume->file);
     for (auto* o : observers) {
       const std::string key = o->state_key();
@@ -353,6 +357,8 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
     counts.mesostructures = rve->model().orientations().size();
     counts.updates = rve->updates();
     counts.deferred = rve->deferred_updates();
+    counts.block_updates = rve->block_updates();
+    counts.block_waits = rve->block_waits();
   }
   const auto& m = result.final_metrics;
   const scenario::SpreadingStages stages = spreading.stages();
@@ -424,11 +430,13 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
     }
     if (rve) {
       const double all = static_cast<double>(counts.updates + counts.deferred);
+      const double blocks = static_cast<double>(counts.block_updates + counts.block_waits);
       std::snprintf(buf, sizeof buf,
-                    "3D-H: %.3g RVE updates, %.1f %% deferred by the lazy rules; stress update %s "
-                    "of %s",
+                    "3D-H: %.3g RVE updates, %.1f %% deferred by the lazy rules, %.1f %% of the "
+                    "updates' blocks of meso-structures waiting; stress update %s of %s",
                     static_cast<double>(counts.updates),
                     all > 0 ? 100.0 * static_cast<double>(counts.deferred) / all : 0.0,
+                    blocks > 0 ? 100.0 * static_cast<double>(counts.block_waits) / blocks : 0.0,
                     format_duration(result.timings.stress_update).c_str(),
                     format_duration(result.wall_time_s).c_str());
       console.line(buf);

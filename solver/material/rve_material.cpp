@@ -86,7 +86,8 @@ void RveMaterial::initialise(std::span<const Mat3> stress) {
 }
 
 void RveMaterial::restore(std::vector<micro::RveState> states, std::vector<Mat3> pending_strains,
-                          std::uint64_t updates, std::uint64_t deferred_updates) {
+                          std::uint64_t updates, std::uint64_t deferred_updates,
+                          std::uint64_t block_updates, std::uint64_t block_waits) {
   if (pending_strains.size() != states.size())
     throw std::invalid_argument("3d-h state: " + std::to_string(states.size()) + " RVEs but " +
                                 std::to_string(pending_strains.size()) + " pending strains");
@@ -100,19 +101,28 @@ void RveMaterial::restore(std::vector<micro::RveState> states, std::vector<Mat3>
                                   std::to_string(s.count) + " meso-structures (" +
                                   std::to_string(s.fields.size()) + " values) where the case has " +
                                   std::to_string(count));
+    const std::size_t blocks =
+        model_.blocks_wait() ? static_cast<std::size_t>(stride / micro::meso_block) : 0;
+    if (s.blocks.size() != blocks)
+      throw std::invalid_argument("3d-h state of particle " + std::to_string(i) + " has " +
+                                  std::to_string(s.blocks.size()) +
+                                  " waiting blocks of meso-structures where the case has " +
+                                  std::to_string(blocks) + " (micro.lazy_open_blocks)");
   }
   states_ = std::move(states);
   for (micro::RveState& s : states_) model_.refresh_free_strain(s);
   pending_strain_ = std::move(pending_strains);
   updates_.store(updates, std::memory_order_relaxed);
   deferred_.store(deferred_updates, std::memory_order_relaxed);
+  block_updates_.store(block_updates, std::memory_order_relaxed);
+  block_waits_.store(block_waits, std::memory_order_relaxed);
 }
 
 void RveMaterial::update_stress(const StressUpdateInput& in, std::span<Mat3> stress) {
   const double p_wave = model_.elastic_moduli().p_wave();
   const double tolerance = parameters_.lazy_tolerance;
   const bool lazy_open = parameters_.lazy_open;
-  std::uint64_t done = 0, deferred = 0;
+  std::uint64_t done = 0, deferred = 0, blocks_advanced = 0, blocks_waited = 0;
   for (std::size_t k = 0; k < stress.size(); ++k) {
     const std::size_t i = in.first_particle + k;
     micro::RveState& state = states_[i];
@@ -136,7 +146,10 @@ void RveMaterial::update_stress(const StressUpdateInput& in, std::span<Mat3> str
       }
     }
     try {
-      stress[k] = model_.update(state, pending);
+      micro::RveModel::BlockCounts blocks;
+      stress[k] = model_.update(state, pending, &blocks);
+      blocks_advanced += static_cast<std::uint64_t>(blocks.advanced);
+      blocks_waited += static_cast<std::uint64_t>(blocks.waited);
     } catch (const std::exception&) {
       // Non-finite strain: the stability check reports the particle and stops the run.
       stress[k].setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -146,6 +159,8 @@ void RveMaterial::update_stress(const StressUpdateInput& in, std::span<Mat3> str
   }
   updates_.fetch_add(done, std::memory_order_relaxed);
   deferred_.fetch_add(deferred, std::memory_order_relaxed);
+  block_updates_.fetch_add(blocks_advanced, std::memory_order_relaxed);
+  block_waits_.fetch_add(blocks_waited, std::memory_order_relaxed);
 }
 
 std::vector<std::string> RveMaterial::indicator_names() const {

@@ -79,7 +79,8 @@ class RveMaterial final : public Material {
   // Puts back a checkpointed state: every particle's RVE, its deferred strain and the counters.
   // Throws std::invalid_argument when a state does not fit this material's orientations.
   void restore(std::vector<micro::RveState> states, std::vector<Mat3> pending_strains,
-               std::uint64_t updates, std::uint64_t deferred_updates);
+               std::uint64_t updates, std::uint64_t deferred_updates,
+               std::uint64_t block_updates = 0, std::uint64_t block_waits = 0);
   const RveMaterialParameters& parameters() const { return parameters_; }
 
   // sigma_h / sigma_v of the elastic RVE under oedometric loading, nu / (1 - nu), the default
@@ -89,6 +90,10 @@ class RveMaterial final : public Material {
   // RVE updates done and deferred by the lazy rule since construction.
   std::uint64_t updates() const { return updates_.load(std::memory_order_relaxed); }
   std::uint64_t deferred_updates() const { return deferred_.load(std::memory_order_relaxed); }
+  // Inside the updates done: blocks of meso-structures advanced, and those that waited
+  // (micro::RveState::blocks).
+  std::uint64_t block_updates() const { return block_updates_.load(std::memory_order_relaxed); }
+  std::uint64_t block_waits() const { return block_waits_.load(std::memory_order_relaxed); }
 
  private:
   RveMaterialParameters parameters_;
@@ -98,6 +103,8 @@ class RveMaterial final : public Material {
   std::vector<Mat3> pending_strain_;  // accumulated, not yet applied (material frame)
   std::atomic<std::uint64_t> updates_{0};
   std::atomic<std::uint64_t> deferred_{0};
+  std::atomic<std::uint64_t> block_updates_{0};
+  std::atomic<std::uint64_t> block_waits_{0};
 };
 
 }  // namespace mesosph::material

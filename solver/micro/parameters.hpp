@@ -73,6 +73,10 @@ struct MicroParameters {
   Reactivation reactivation = Reactivation::integrate_open_geometry;
   CapillaryFit capillary_fit = CapillaryFit::clamp_at_minimum;
   CapillaryBridges capillary_bridges = CapillaryBridges::until_rupture;
+  // The wait of open blocks (RveState::blocks): a block of meso_block meso-structures with no
+  // contact that can close keeps accumulating its strain while the rest of its RVE is updated.
+  // Only where the RVE's own wait applies (RveModel::has_free_strain_bound).
+  bool lazy_open_blocks = true;
 };
 
 // Throws std::invalid_argument naming the key (e.g. "micro.kn_over_r"), the value and the range.

@@ -29,6 +29,17 @@ Eigen::Matrix3d to_tension(const std::array<double, 6>& compression) {
   return -from_voigt(compression);
 }
 
+// Frobenius norm of a symmetric tensor given as (xx, yy, zz, xy, xz, yz): the measure of
+// RveState::free_strain.
+double tensor_norm(const std::array<double, 6>& v) {
+  return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2] +
+                   2.0 * (v[3] * v[3] + v[4] * v[4] + v[5] * v[5]));
+}
+
+bool is_zero(const std::array<double, 6>& v) {
+  return v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0 && v[3] == 0.0 && v[4] == 0.0 && v[5] == 0.0;
+}
+
 double mean_compression(const RveState& state) {
   return (state.stress_compression[0] + state.stress_compression[1] + state.stress_compression[2]) /
          3.0;
@@ -103,6 +114,7 @@ RveModel::RveModel(const MicroParameters& parameters,
   }
   closure_amplification_ =
       open_hexagon_amplification(parameters_.kt_over_kn, constants_.hexagon.closure_g2);
+  blocks_wait_ = parameters_.lazy_open_blocks && has_free_strain_bound();
   Frame identity;
   identity.n = Eigen::Vector3d::UnitX();
   identity.t = Eigen::Vector3d::UnitY();
@@ -153,6 +165,7 @@ RveState RveModel::virgin_state() const {
   fill(MesoField::a_cos_alpha, c);
   fill(MesoField::b_sin_alpha, s);
   fill(MesoField::b_cos_alpha, c);
+  if (blocks_wait_) state.blocks.assign(static_cast<std::size_t>(state.stride / meso_block), {});
   refresh(state);
   return state;
 }
@@ -275,6 +288,111 @@ void RveModel::substeps(RveState& state, const std::array<double, 6>& strain_com
   finish(state, sums);
 }
 
+int RveModel::substep_count(const std::array<double, 6>& strain_compression) const {
+  double largest = 0.0;
+  for (double x : strain_compression) largest = std::max(largest, std::abs(x));
+  return std::max(1, static_cast<int>(std::ceil(largest / parameters_.max_strain_increment)));
+}
+
+void RveModel::settle_block(RveState& state, int b, const BlockSums& sums) const {
+  BlockWait& block = state.blocks[static_cast<std::size_t>(b)];
+  block.pending = {};
+  block.volume = sums.volume;
+  block.free_strain = 0.0;
+  // As for the whole RVE (finish): only a block with no contributing meso-structure can have a
+  // positive gap.
+  if (sums.active == 0.0) {
+    const ClosureReach reach =
+        closure_reach(*orientations_, state.fields.data(), state.stride,
+                      constants_.label_per_mesostructure != 0.0, BlockRange{b, 1});
+    block.free_strain = free_strain(reach.gap, reach.longest_length);
+  }
+}
+
+void RveModel::update_blocks(RveState& state, const std::array<double, 6>& strain_compression,
+                             BlockCounts* counts) const {
+  const int blocks = state.stride / meso_block;
+  thread_local std::vector<BlockSums> block_sums;
+  block_sums.resize(static_cast<std::size_t>(blocks));
+  const double increment_norm = tensor_norm(strain_compression);
+  const auto block = [&](int b) -> BlockWait& { return state.blocks[static_cast<std::size_t>(b)]; };
+  // Whether block b, with nothing pending, waits through this increment.
+  const auto waits_fresh = [&](int b) {
+    return block(b).free_strain > 0.0 && increment_norm < block(b).free_strain;
+  };
+  // Advances blocks [first, end) by `strain` and adds their sums to `total`.
+  MesoSums total;
+  const auto advance = [&](int first, int end, const std::array<double, 6>& strain) {
+    const int count = substep_count(strain);
+    std::array<double, 6> sub = strain;
+    for (double& x : sub) x /= count;
+    MesoSums sums;
+    const BlockRange range{first, end - first};
+    for (int i = 0; i < count; ++i) {
+      const bool last = i + 1 == count;
+      advance_mesostructures(*orientations_, state.fields.data(), state.stride, sub, constants_,
+                             last ? &sums : nullptr, range, last ? block_sums.data() : nullptr);
+    }
+    for (std::size_t c = 0; c < 6; ++c) total.virial[c] += sums.virial[c];
+    total.volume += sums.volume;
+    total.active += sums.active;
+    for (int b = first; b < end; ++b)
+      settle_block(state, b, block_sums[static_cast<std::size_t>(b)]);
+  };
+  int advanced = 0, waited = 0;
+  for (int b = 0; b < blocks;) {
+    BlockWait& w = block(b);
+    if (is_zero(w.pending)) {
+      if (waits_fresh(b)) {
+        w.pending = strain_compression;
+        total.volume += w.volume;  // and no stress
+        ++waited, ++b;
+        continue;
+      }
+      // A run of blocks that take this increment as it is: one call, the increment's sub-steps.
+      int end = b + 1;
+      while (end < blocks && is_zero(block(end).pending) && !waits_fresh(end)) ++end;
+      advance(b, end, strain_compression);
+      advanced += end - b, b = end;
+      continue;
+    }
+    std::array<double, 6> strain = w.pending;
+    for (std::size_t c = 0; c < 6; ++c) strain[c] += strain_compression[c];
+    if (tensor_norm(strain) < w.free_strain) {
+      w.pending = strain;
+      total.volume += w.volume;
+      ++waited, ++b;
+      continue;
+    }
+    advance(b, b + 1, strain);  // the block catches up, in the sub-steps of its own strain
+    ++advanced, ++b;
+  }
+  finish(state, total);
+  if (counts) *counts = {advanced, waited};
+}
+
+void RveModel::attach_blocks(RveState& state) const {
+  if (!blocks_wait_ || !state.blocks.empty()) return;
+  state.blocks.assign(static_cast<std::size_t>(state.stride / meso_block), {});
+  refresh_blocks(state);
+}
+
+void RveModel::refresh_blocks(RveState& state) const {
+  const int blocks = state.stride / meso_block;
+  for (int b = 0; b < blocks; ++b) {
+    BlockSums sums;
+    for (int m = b * meso_block; m < std::min(state.count, (b + 1) * meso_block); ++m) {
+      const MesoVirial v = mesostructure_virial(state.fields.data(), m, constants_);
+      const double w = orientations_->weight(m);
+      sums.volume += w * v.volume;
+      sums.active += w * 0.5 * (v.weight_a + v.weight_b);
+    }
+    const std::array<double, 6> pending = state.blocks[static_cast<std::size_t>(b)].pending;
+    settle_block(state, b, sums);
+    state.blocks[static_cast<std::size_t>(b)].pending = pending;
+  }
+}
+
 void RveModel::finish(RveState& state, MesoSums sums) const {
   add_capillary_virial(state, sums);
   for (std::size_t c = 0; c < 6; ++c) state.stress_compression[c] = sums.virial[c] / sums.volume;
@@ -304,6 +422,20 @@ double RveModel::free_strain(double closure_gap, double longest_length) const {
 void RveModel::refresh_free_strain(RveState& state) const {
   if (!has_free_strain_bound()) {
     state.free_strain = 0.0;
+    return;
+  }
+  if (!state.blocks.empty()) {
+    // The RVE may wait as long as every block may: while the strain it accumulates stays below
+    // each block's bound less what that block already holds (the triangle inequality).
+    double least = std::numeric_limits<double>::infinity();
+    for (const BlockWait& block : state.blocks) {
+      if (!(block.free_strain > 0.0)) {
+        least = 0.0;
+        break;
+      }
+      least = std::min(least, block.free_strain - tensor_norm(block.pending));
+    }
+    state.free_strain = state.active_fraction == 0.0 && least > 0.0 ? least : 0.0;
     return;
   }
   const ClosureReach reach = closure_reach(*orientations_, state.fields.data(), state.stride,
@@ -388,10 +520,12 @@ void RveModel::refresh(RveState& state) const {
     sums.volume += w * v.volume;
     sums.active += w * 0.5 * (v.weight_a + v.weight_b);
   }
+  if (!state.blocks.empty()) refresh_blocks(state);
   finish(state, sums);
 }
 
-Eigen::Matrix3d RveModel::update(RveState& state, const Eigen::Matrix3d& strain_increment) const {
+Eigen::Matrix3d RveModel::update(RveState& state, const Eigen::Matrix3d& strain_increment,
+                                 BlockCounts* counts) const {
   if (state.count != orientations_->size() || state.stride != orientations_->stride()) {
     throw std::invalid_argument("RveModel::update: state has " + std::to_string(state.count) +
                                 " orientations, the model " +
@@ -401,11 +535,15 @@ Eigen::Matrix3d RveModel::update(RveState& state, const Eigen::Matrix3d& strain_
   double largest = 0.0;
   for (double x : compression) largest = std::max(largest, std::abs(x));
   if (!std::isfinite(largest)) throw std::invalid_argument("RveModel::update: non-finite strain");
-  const int count =
-      std::max(1, static_cast<int>(std::ceil(largest / parameters_.max_strain_increment)));
+  if (!state.blocks.empty()) {
+    update_blocks(state, compression, counts);
+    return stress(state);
+  }
+  const int count = substep_count(compression);
   std::array<double, 6> sub = compression;
   for (double& x : sub) x /= count;
   substeps(state, sub, count);
+  if (counts) *counts = {state.stride / meso_block, 0};
   return stress(state);
 }
 

@@ -50,8 +50,20 @@ inline std::size_t meso_index(MesoField f, int m) {
                                   static_cast<int>(f) * meso_block + m % meso_block);
 }
 
-// A plain copyable value: everything a particle owns. Checkpoint it by copying `fields` and the
-// cached averages.
+// The wait of one block of meso_block meso-structures (MicroParameters::lazy_open_blocks). A
+// block none of whose meso-structures contributes, and none of whose contacts can close under
+// `free_strain` (the bound of RveState::free_strain, taken over the block alone), is not
+// advanced: its strain accumulates in `pending` until that much has accumulated, and its share in
+// the RVE's sums is `volume` (its stress is zero). Its fields then lag the rest of the RVE by
+// `pending`.
+struct BlockWait {
+  std::array<double, 6> pending{};  // compression-positive strain (xx, yy, zz, xy, xz, yz)
+  double volume = 0.0;              // weighted meso-structure volume at its last advance (r^3)
+  double free_strain = 0.0;         // 0: the block is advanced with the RVE
+};
+
+// A plain copyable value: everything a particle owns. Checkpoint it by copying `fields`, `blocks`
+// and the cached averages.
 struct RveState {
   int count = 0;                 // orientations
   int stride = 0;                // padded orientation count, a multiple of meso_block
@@ -66,6 +78,8 @@ struct RveState {
   // may contribute, or where the bound does not apply (RveModel::free_strain). Recomputed from
   // the fields, not checkpointed.
   double free_strain = 0.0;
+  // One per block of the state where the blocks' wait applies, else empty.
+  std::vector<BlockWait> blocks;
 
   double& at(MesoField f, int m) { return fields[meso_index(f, m)]; }
   double value(MesoField f, int m) const { return fields[meso_index(f, m)]; }
@@ -132,8 +146,14 @@ class RveModel {
 
   // Strain-driven update: tension-positive symmetric strain increment in the material frame, split
   // into sub-steps of at most parameters().max_strain_increment. Returns the tension-positive
-  // Cauchy stress in the material frame.
-  Eigen::Matrix3d update(RveState& state, const Eigen::Matrix3d& strain_increment) const;
+  // Cauchy stress in the material frame. `advanced`, if not null, receives the number of blocks
+  // advanced and the number that waited (RveState::blocks; all advanced where they do not apply).
+  struct BlockCounts {
+    int advanced = 0;
+    int waited = 0;
+  };
+  Eigen::Matrix3d update(RveState& state, const Eigen::Matrix3d& strain_increment,
+                         BlockCounts* counts = nullptr) const;
 
   // The same in a rotated frame: the RVE lives in the material frame, `rotation` maps it to the
   // global frame (Green-Naghdi or Jaumann, Eq. 36). Returns the global stress.
@@ -150,8 +170,14 @@ class RveModel {
 
   // Recomputes the cached averages of `state` from its fields (after loading a checkpoint).
   void refresh(RveState& state) const;
-  // Recomputes only state.free_strain, from the fields, to the bit as the update left it.
+  // Recomputes only state.free_strain, from the fields (and the blocks' waits where they apply),
+  // to the bit as the update left it.
   void refresh_free_strain(RveState& state) const;
+  // Whether states of this model carry RveState::blocks.
+  bool blocks_wait() const { return blocks_wait_; }
+  // Gives a state without blocks those of this model, with nothing pending (a checkpoint
+  // written before the blocks' wait); nothing where the model has none.
+  void attach_blocks(RveState& state) const;
 
   // The strain an RVE with these closure sums can take before any contact can close (see
   // RveState::free_strain): closure_gap / (2 K longest_length), K the bound below, 0 if the
@@ -179,6 +205,17 @@ class RveModel {
 
  private:
   void substeps(RveState& state, const std::array<double, 6>& strain_compression, int count) const;
+  // update() where some block waits or has strain pending: the blocks that wait add the
+  // increment to their pending strain, the others are advanced (runs of blocks with nothing
+  // pending together, in the increment's sub-steps; a block with strain pending alone, in its
+  // own).
+  void update_blocks(RveState& state, const std::array<double, 6>& strain_compression,
+                     BlockCounts* counts) const;
+  // Sets the blocks' volumes and free strains from the fields (pending strains kept).
+  void refresh_blocks(RveState& state) const;
+  // Block b after an advance that left it these sums.
+  void settle_block(RveState& state, int b, const BlockSums& sums) const;
+  int substep_count(const std::array<double, 6>& strain_compression) const;
   void finish(RveState& state, MesoSums sums) const;
 
   MicroParameters parameters_;
@@ -189,6 +226,7 @@ class RveModel {
   ElasticModuli moduli_;
   std::shared_ptr<const CapillaryModel> capillary_;
   double closure_amplification_ = 0.0;
+  bool blocks_wait_ = false;
 };
 
 // Symmetric 3x3 <-> (xx, yy, zz, xy, xz, yz).

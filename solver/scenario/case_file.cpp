@@ -345,6 +345,7 @@ CaseConfig read(const toml::table& root, const std::string& file) {
     p.water_content = t.number("water_content", p.water_content, 0.0, 0.5);
     p.max_strain_increment =
         t.number("max_strain_increment", p.max_strain_increment, 0.0, 1e-2, true);
+    p.lazy_open_blocks = t.boolean("lazy_open_blocks", p.lazy_open_blocks);
     p.closure = t.choice("closure", "with_g2", {"with_g2", "without_g2"}) == "with_g2"
                     ? micro::LateralClosure::with_g2
                     : micro::LateralClosure::without_g2;

@@ -115,9 +115,10 @@ Checkpoint decode_checkpoint(std::string_view bytes, const std::string& file) {
   c.file = file;
   CheckpointHeader& h = c.header;
   h.version = BinaryReader(bytes.substr(kMagic.size()), file, "header").u32();
-  if (h.version != checkpoint_format_version)
+  if (h.version < oldest_readable_checkpoint_version || h.version > checkpoint_format_version)
     throw CheckpointError(file, "checkpoint format version " + std::to_string(h.version) +
-                                    ", this mesosph reads version " +
+                                    ", this mesosph reads versions " +
+                                    std::to_string(oldest_readable_checkpoint_version) + " to " +
                                     std::to_string(checkpoint_format_version) +
                                     " only: resume it with the mesosph that wrote it");
   if (bytes.size() < kMagic.size() + kTrailer || bytes.substr(bytes.size() - kEnd.size()) != kEnd)

@@ -25,7 +25,11 @@ namespace mesosph::scenario {
 
 // 2: the particles' material frame holds R of F under Green-Naghdi as well (identity in version 1).
 // 3: the simulation section ends with the material's positions at its last neighbour search.
-inline constexpr std::uint32_t checkpoint_format_version = 4;
+// 4: the loop state holds the bulk front.
+// 5: each RVE holds the waits of its blocks of meso-structures, and the material their counters.
+inline constexpr std::uint32_t checkpoint_format_version = 5;
+// Read as well: a format 4 file's RVEs take up their blocks' waits with nothing pending.
+inline constexpr std::uint32_t oldest_readable_checkpoint_version = 4;
 
 struct CheckpointHeader {
   std::uint32_t version = checkpoint_format_version;

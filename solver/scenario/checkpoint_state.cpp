@@ -203,15 +203,24 @@ std::string encode_material(const material::Material& material) {
     for (double v : s.stress_compression) w.f64(v);
     w.f64(s.mean_volume);
     w.f64(s.active_fraction);
+    w.u32(static_cast<std::uint32_t>(s.blocks.size()));
+    for (const micro::BlockWait& b : s.blocks) {
+      for (double v : b.pending) w.f64(v);
+      w.f64(b.volume);
+      w.f64(b.free_strain);
+    }
   }
   w.matrices(rve->pending_strains());
   w.u64(rve->updates());
   w.u64(rve->deferred_updates());
+  w.u64(rve->block_updates());
+  w.u64(rve->block_waits());
   return w.take();
 }
 
-void restore_material(material::Material& material, std::string_view bytes,
-                      const std::string& file) {
+void restore_material(material::Material& material, std::string_view bytes, const std::string& file,
+                      std::uint32_t version) {
+  const bool has_blocks = version >= 5;
   BinaryReader r(bytes, file, "section material");
   auto* rve = dynamic_cast<material::RveMaterial*>(&material);
   const std::uint8_t kind = r.u8();
@@ -234,14 +243,35 @@ void restore_material(material::Material& material, std::string_view bytes,
     for (double& v : s.stress_compression) v = r.f64();
     s.mean_volume = r.f64();
     s.active_fraction = r.f64();
+    if (!has_blocks) {
+      // Only a state that fits the model (restore names one that does not).
+      const micro::OrientationSet& set = rve->model().orientations();
+      if (s.count == set.size() && s.stride == set.stride() &&
+          s.fields.size() == static_cast<std::size_t>(micro::meso_field_count * s.stride))
+        rve->model().attach_blocks(s);
+      continue;
+    }
+    const std::uint32_t blocks = r.u32();
+    if (blocks > static_cast<std::uint32_t>(s.stride))
+      r.fail(std::to_string(blocks) + " waiting blocks in an RVE of " + std::to_string(s.stride) +
+             " meso-structures");
+    s.blocks.resize(blocks);
+    for (micro::BlockWait& b : s.blocks) {
+      for (double& v : b.pending) v = r.f64();
+      b.volume = r.f64();
+      b.free_strain = r.f64();
+    }
   }
   std::vector<material::Mat3> pending;
   read_same_size(r, pending, n, "pending strain");
   const std::uint64_t updates = r.u64();
   const std::uint64_t deferred = r.u64();
+  const std::uint64_t block_updates = has_blocks ? r.u64() : 0;
+  const std::uint64_t block_waits = has_blocks ? r.u64() : 0;
   r.finish();
   try {
-    rve->restore(std::move(states), std::move(pending), updates, deferred);
+    rve->restore(std::move(states), std::move(pending), updates, deferred, block_updates,
+                 block_waits);
   } catch (const std::invalid_argument& e) {
     r.fail(e.what());
   }

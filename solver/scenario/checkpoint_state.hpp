@@ -9,6 +9,7 @@
 
 #include "solver/material/material.hpp"
 #include "solver/scenario/case_run.hpp"
+#include "solver/scenario/checkpoint_file.hpp"
 #include "solver/sph/simulation.hpp"
 
 namespace mesosph::scenario {
@@ -21,8 +22,9 @@ template <int Dim>
 void restore_simulation(sph::Simulation<Dim>& sim, std::string_view bytes, const std::string& file);
 
 std::string encode_material(const material::Material& material);
-void restore_material(material::Material& material, std::string_view bytes,
-                      const std::string& file);
+// `version`: the file's format (checkpoint_format_version or an older one it still reads).
+void restore_material(material::Material& material, std::string_view bytes, const std::string& file,
+                      std::uint32_t version = checkpoint_format_version);
 
 std::string encode_loop_state(const RunLoopState& state);
 RunLoopState decode_loop_state(std::string_view bytes, const std::string& file);

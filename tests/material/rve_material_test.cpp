@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace mesosph::material {
@@ -226,6 +228,27 @@ TEST(RveMaterial, TensileInitialStressOfADryRveIsRefused) {
   RveMaterial m(small_rve(0.0));
   EXPECT_THROW(m.initialise(std::vector<Mat3>(1, diagonal(100, -1000, -1000))),
                std::invalid_argument);
+}
+
+TEST(RveMaterial, RestoreRefusesStatesWithoutTheBlocksTheCaseWaitsWith) {
+  // A state saved with micro.lazy_open_blocks = false has no block waits; a material that has
+  // them must not take it as if its blocks held nothing.
+  RveMaterialParameters without = small_rve(0.0);
+  without.micro.lazy_open_blocks = false;
+  RveMaterial saved(without);
+  saved.initialise(std::vector<Mat3>{diagonal(-500, -500, -500)});
+  RveMaterial waiting(small_rve(0.0));
+  ASSERT_TRUE(waiting.model().blocks_wait());
+  try {
+    waiting.restore({saved.state(0)}, {Mat3::Zero()}, 0, 0);
+    FAIL() << "restored a state without block waits";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("micro.lazy_open_blocks"), std::string::npos) << e.what();
+  }
+  // The same state with its blocks is taken.
+  RveMaterial again(small_rve(0.0));
+  again.initialise(std::vector<Mat3>{diagonal(-500, -500, -500)});
+  EXPECT_NO_THROW(waiting.restore({again.state(0)}, {Mat3::Zero()}, 0, 0));
 }
 
 }  // namespace

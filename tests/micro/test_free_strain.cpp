@@ -90,8 +90,12 @@ TEST(FreeStrain, NoStrainOfTwiceItsSizeGivesAnOpenedRveStress) {
 TEST(FreeStrain, ACompressionFiftyTimesLargerClosesContacts) {
   // The bound is conservative, not empty: compressing back along the opening path first loads
   // meso-structures again after 46 to 68 times the free strain (the worst-case angle and
-  // direction of K, the longest length and the factor 2 make up the difference).
-  const RveModel model(MicroParameters{}, grid(60));
+  // direction of K, the longest length and the factor 2 make up the difference). Without the
+  // blocks' own waits: with them the RVE's free strain is what its blocks have left, after the
+  // strain they already hold (test_block_wait.cpp compares the strain that loads it again).
+  MicroParameters whole_rve;
+  whole_rve.lazy_open_blocks = false;
+  const RveModel model(whole_rve, grid(60));
   for (const Eigen::Matrix3d& path : opening_paths()) {
     for (const double strain : {1e-4, 1e-3}) {
       RveState state = opened(model, path, strain);
@@ -112,8 +116,11 @@ TEST(FreeStrain, ACompressionFiftyTimesLargerClosesContacts) {
 TEST(FreeStrain, IsTheReachOfEveryWeightedMesostructure) {
   // The update's free strain is the vectorised pass over the blocks (closure_reach), its
   // padding lanes masked by their zero weight; here it is recomputed one orientation at a time.
-  // 60 orientations leave a partly filled last block.
-  const RveModel model(MicroParameters{}, grid(60));
+  // 60 orientations leave a partly filled last block. Without the blocks' own waits, which take
+  // it block by block (test_block_wait.cpp).
+  MicroParameters whole_rve;
+  whole_rve.lazy_open_blocks = false;
+  const RveModel model(whole_rve, grid(60));
   ASSERT_NE(model.orientations().size() % meso_block, 0);
   for (const Eigen::Matrix3d& path : opening_paths()) {
     const RveState state = opened(model, path, 1e-3);

@@ -60,45 +60,53 @@ void check_hexagon(const RveModel& model, const RveState& s, int m, bool hexagon
 }
 
 TEST(HexagonBalance, HoldsAfterEveryIncrementOfADeviatoricPath) {
-  const RveModel model(MicroParameters{},
-                       std::make_shared<const OrientationSet>(OrientationSet::quadrature(400, 4)));
-  RveState state = model.isotropic_state(p0);
-  // Strain-driven axial compression with lateral extension (dilatant-like), 1 % in 2e-5 steps.
-  Eigen::Matrix3d step = Eigen::Matrix3d::Zero();
-  step(0, 0) = 0.7e-5;
-  step(1, 1) = 0.6e-5;
-  step(2, 2) = -2e-5;
-  step(0, 1) = step(1, 0) = 0.3e-5;
-  Residuals worst;
-  std::vector<char> ever_open(static_cast<std::size_t>(2 * state.count), 0);
-  int sliding_steps = 0;
-  for (int i = 0; i < 500; ++i) {
-    model.update(state, step);
-    Residuals r;
-    for (int m = 0; m < state.count; ++m) {
-      check_hexagon(model, state, m, false, r, ever_open);
-      check_hexagon(model, state, m, true, r, ever_open);
+  // With the blocks' wait and without: a waiting block takes its strain later, in sub-steps of up
+  // to max_strain_increment (1e-4) instead of the path's 2e-5.
+  MicroParameters every_block;
+  every_block.lazy_open_blocks = false;
+  for (const MicroParameters& parameters : {every_block, MicroParameters{}}) {
+    SCOPED_TRACE(parameters.lazy_open_blocks ? "blocks wait" : "every block at every step");
+    const RveModel model(
+        parameters, std::make_shared<const OrientationSet>(OrientationSet::quadrature(400, 4)));
+    RveState state = model.isotropic_state(p0);
+    // Strain-driven axial compression with lateral extension (dilatant-like), 1 % in 2e-5 steps.
+    Eigen::Matrix3d step = Eigen::Matrix3d::Zero();
+    step(0, 0) = 0.7e-5;
+    step(1, 1) = 0.6e-5;
+    step(2, 2) = -2e-5;
+    step(0, 1) = step(1, 0) = 0.3e-5;
+    Residuals worst;
+    std::vector<char> ever_open(static_cast<std::size_t>(2 * state.count), 0);
+    int sliding_steps = 0;
+    for (int i = 0; i < 500; ++i) {
+      model.update(state, step);
+      Residuals r;
+      for (int m = 0; m < state.count; ++m) {
+        check_hexagon(model, state, m, false, r, ever_open);
+        check_hexagon(model, state, m, true, r, ever_open);
+      }
+      worst.closure = std::max(worst.closure, r.closure);
+      worst.closure_absolute = std::max(worst.closure_absolute, r.closure_absolute);
+      worst.coulomb = std::max(worst.coulomb, r.coulomb);
+      worst.length = std::max(worst.length, r.length);
+      if (r.sliding > 0) ++sliding_steps;
+      worst.open = r.open;
+      worst.active = r.active;
     }
-    worst.closure = std::max(worst.closure, r.closure);
-    worst.closure_absolute = std::max(worst.closure_absolute, r.closure_absolute);
-    worst.coulomb = std::max(worst.coulomb, r.coulomb);
-    worst.length = std::max(worst.length, r.length);
-    if (r.sliding > 0) ++sliding_steps;
-    worst.open = r.open;
-    worst.active = r.active;
+    std::printf(
+        "closure residual %.2e N1 (%.2e p0 r^2), Coulomb excess %.2e, length error %.2e r, "
+        "final: %d active, %d open hexagons, %d steps with sliding\n",
+        worst.closure, worst.closure_absolute, worst.coulomb, worst.length, worst.active,
+        worst.open, sliding_steps);
+    EXPECT_GT(sliding_steps, 100);  // the path exercises the plastic corrector
+    EXPECT_GT(worst.open, 0);       // and opening
+    EXPECT_GT(worst.active, 0);
+    EXPECT_LT(worst.closure, 1e-4);   // hmodel.md: 7e-5 with the C term kept
+    EXPECT_LT(worst.coulomb, 1e-12);  // T never leaves the cone beyond round-off
+    // Second-order error of one linearised step, not accumulated: (delta l)^2 / l ~ 1e-9 r for the
+    // path's 2e-5; for a waiting block's sub-steps of up to 1e-4, 25 times that.
+    EXPECT_LT(worst.length, parameters.lazy_open_blocks ? 25e-8 : 1e-8);
   }
-  std::printf(
-      "closure residual %.2e N1 (%.2e p0 r^2), Coulomb excess %.2e, length error %.2e r, "
-      "final: %d active, %d open hexagons, %d steps with sliding\n",
-      worst.closure, worst.closure_absolute, worst.coulomb, worst.length, worst.active, worst.open,
-      sliding_steps);
-  EXPECT_GT(sliding_steps, 100);  // the path exercises the plastic corrector
-  EXPECT_GT(worst.open, 0);       // and opening
-  EXPECT_GT(worst.active, 0);
-  EXPECT_LT(worst.closure, 1e-4);   // hmodel.md: 7e-5 with the C term kept
-  EXPECT_LT(worst.coulomb, 1e-12);  // T never leaves the cone beyond round-off
-  // Second-order error of one linearised 2e-5 step: (delta l)^2 / l ~ 1e-9 r, not accumulated.
-  EXPECT_LT(worst.length, 1e-8);
 }
 
 }  // namespace

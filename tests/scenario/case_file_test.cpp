@@ -97,6 +97,9 @@ TEST(CaseFile, ReadsTheMultiScaleMaterial) {
             material::OpenRveWaveSpeed::at_density);
   EXPECT_TRUE(c.material.rve.lazy_open);
   EXPECT_FALSE(parse_case(kRve, "rve.toml", {"micro.lazy_open=false"}).material.rve.lazy_open);
+  EXPECT_TRUE(c.material.rve.micro.lazy_open_blocks);
+  EXPECT_FALSE(parse_case(kRve, "rve.toml", {"micro.lazy_open_blocks=false"})
+                   .material.rve.micro.lazy_open_blocks);
   EXPECT_DOUBLE_EQ(c.material.rve.micro.kn_over_r, 1.9e9);  // Table 1
   // Density from e0 and w_c (rve_material.hpp): 2400 (1 + 0.1) / 1.53.
   EXPECT_NEAR(c.material.density(), 2400.0 * 1.1 / 1.53, 1e-9);

@@ -111,9 +111,15 @@ TEST(CheckpointFile, RefusesWrongMagicVersionAndDamage) {
   other = bytes;
   other[8] = static_cast<char>(checkpoint_format_version + 1);  // the version follows the magic
   const std::string expected = "format version " + std::to_string(checkpoint_format_version + 1) +
-                               ", this mesosph reads version " +
+                               ", this mesosph reads versions " +
+                               std::to_string(oldest_readable_checkpoint_version) + " to " +
                                std::to_string(checkpoint_format_version);
   EXPECT_NE(message_of(other).find(expected), std::string::npos) << message_of(other);
+  other[8] = static_cast<char>(oldest_readable_checkpoint_version - 1);
+  EXPECT_NE(message_of(other).find("format version " +
+                                   std::to_string(oldest_readable_checkpoint_version - 1)),
+            std::string::npos)
+      << message_of(other);
 
   other = bytes;
   other[other.size() / 2] ^= 0x10;

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "solver/material/rve_material.hpp"
+#include "solver/scenario/binary_stream.hpp"
 #include "solver/scenario/case_run.hpp"
 #include "solver/scenario/checkpoint_error.hpp"
 #include "solver/scenario/checkpoint_state.hpp"
@@ -33,6 +34,7 @@ struct Outcome {
   sph::ParticleSet<Dim> particles;
   std::string material;  // the material's encoded state: RVEs, deferred strain, counters
   std::uint64_t deferred_updates = 0;
+  std::uint64_t block_waits = 0;
   int checkpoints = 0;
   Sections last;  // the last checkpoint's sections
 };
@@ -123,8 +125,10 @@ Outcome<Dim> run(const CaseConfig& config, const fs::path& dir, const Plan& plan
   out.series = series.text();
   out.particles = sim.scene().particles;
   out.material = encode_material(*sim.scene().material);
-  if (const auto* rve = dynamic_cast<const material::RveMaterial*>(sim.scene().material.get()))
+  if (const auto* rve = dynamic_cast<const material::RveMaterial*>(sim.scene().material.get())) {
     out.deferred_updates = rve->deferred_updates();
+    out.block_waits = rve->block_waits();
+  }
   return out;
 }
 
@@ -141,6 +145,7 @@ void expect_same_end(const Outcome<Dim>& a, const Outcome<Dim>& b) {
   EXPECT_EQ(a.meso, b.meso);
   EXPECT_TRUE(a.material == b.material) << "RVE states differ";
   EXPECT_EQ(a.deferred_updates, b.deferred_updates);
+  EXPECT_EQ(a.block_waits, b.block_waits);
   expect_same_particles(a.particles, b.particles);
 }
 
@@ -167,8 +172,10 @@ TEST(CheckpointResume, RveCollapseContinuesBitForBitFromSettlingAndFromTheFreeSt
   const Outcome<2> whole = run<2>(config, base / "whole", {});
   ASSERT_EQ(whole.result.status, "completed");
   ASSERT_GT(whole.result.steps, 3000u);
-  // The lazy rule is at work, so its deferred strains are part of what must come back.
+  // The lazy rules are at work, so their deferred strains are part of what must come back: the
+  // RVEs' and those of their open blocks.
   EXPECT_GT(whole.deferred_updates, 0u);
+  EXPECT_GT(whole.block_waits, 0u);
 
   // Step 320 is inside the settling stage, 2560 well after the release.
   ASSERT_GT(whole.result.settling_steps, 320u);
@@ -301,6 +308,55 @@ TEST(CheckpointResume, RefusesTheStateOfAnotherScene) {
   } catch (const CheckpointError& e) {
     EXPECT_NE(std::string(e.what()).find("meso-structures per RVE"), std::string::npos) << e.what();
   }
+  fs::remove_all(base);
+}
+
+TEST(CheckpointResume, AFormatFourMaterialTakesUpItsBlocksWithNothingPending) {
+  // Format 4 had no block waits. Its RVEs come back with the blocks the case waits with, set from
+  // their fields: the same bounds as the run's own, nothing pending, and the counters at zero.
+  const auto base = scratch("format4");
+  const CaseConfig config = small_rve_case();
+  const Outcome<2> whole = run<2>(config, base / "a", {});
+  auto saved = build_scene<2>(config);
+  restore_material(*saved.scene.material, whole.material, "a.ckpt");
+  const auto& rve = dynamic_cast<const material::RveMaterial&>(*saved.scene.material);
+  ASSERT_GT(rve.block_waits(), 0u);
+  // The section as format 4 wrote it.
+  BinaryWriter w;
+  w.u8(1);  // a 3d-h material
+  w.u64(rve.particles());
+  w.u32(static_cast<std::uint32_t>(rve.model().orientations().size()));
+  for (std::size_t i = 0; i < rve.particles(); ++i) {
+    const micro::RveState& s = rve.state(i);
+    w.u32(static_cast<std::uint32_t>(s.count));
+    w.u32(static_cast<std::uint32_t>(s.stride));
+    w.numbers(s.fields);
+    for (double v : s.stress_compression) w.f64(v);
+    w.f64(s.mean_volume);
+    w.f64(s.active_fraction);
+  }
+  w.matrices(rve.pending_strains());
+  w.u64(rve.updates());
+  w.u64(rve.deferred_updates());
+  auto old = build_scene<2>(config);
+  restore_material(*old.scene.material, w.take(), "old.ckpt", 4);
+  const auto& taken = dynamic_cast<const material::RveMaterial&>(*old.scene.material);
+  EXPECT_EQ(taken.updates(), rve.updates());
+  EXPECT_EQ(taken.block_waits(), 0u);
+  int open_blocks = 0;
+  for (std::size_t i = 0; i < rve.particles(); ++i) {
+    const micro::RveState &a = rve.state(i), &b = taken.state(i);
+    ASSERT_EQ(a.fields, b.fields);
+    ASSERT_EQ(a.blocks.size(), b.blocks.size());
+    for (std::size_t k = 0; k < a.blocks.size(); ++k) {
+      // A waiting block's fields are those its bound was taken from.
+      EXPECT_EQ(b.blocks[k].free_strain, a.blocks[k].free_strain) << i << " " << k;
+      EXPECT_NEAR(b.blocks[k].volume, a.blocks[k].volume, 1e-12 * a.blocks[k].volume);
+      for (double x : b.blocks[k].pending) EXPECT_EQ(x, 0.0);
+      open_blocks += a.blocks[k].free_strain > 0.0 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(open_blocks, 0);
   fs::remove_all(base);
 }
 
