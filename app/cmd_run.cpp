@@ -189,15 +189,17 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
   char buf[512];
   if (resume) {
     console.continue_from(session.log, fraction_at(resume->header.time));
-    std::snprintf(
-        buf, sizeof buf,
-        "mesosph " MESOSPH_VERSION ": resuming case %s from %s (step %llu, t = %.6g s), %d threads",
-        config.name.c_str(), resume->file.c_str(),
-        static_cast<unsigned long long>(resume->header.step), resume->header.time, threads);
+    std::snprintf(buf, sizeof buf,
+                  "mesosph " MESOSPH_VERSION
+                  ": resuming case %s from %s (step %llu, t = %.6g s), %d %s",
+                  config.name.c_str(), resume->file.c_str(),
+                  static_cast<unsigned long long>(resume->header.step), resume->header.time,
+                  threads, threads == 1 ? "thread" : "threads");
     console.line(buf);
     if (threads != resume->header.threads)
       console.line("note: the checkpoint was written on " + std::to_string(resume->header.threads) +
-                   " threads: on " + std::to_string(threads) +
+                   (resume->header.threads == 1 ? " thread" : " threads") + ": on " +
+                   std::to_string(threads) +
                    " the continuation agrees with an uninterrupted run to round-off, not bit for "
                    "bit");
   } else {
@@ -211,12 +213,12 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
       console.line("removed " + file.string() + ", a file a killed run had half written");
   auto built = scenario::build_scene<Dim>(config);
   if (!resume) {
-    std::snprintf(
-        buf, sizeof buf,
-        "%dD %s, %zu particles, %zu wall particles, spacing %.4g m, material %s, %d threads", Dim,
-        Dim == 2 ? "plane strain" : "slab", built.scene.particles.size(),
-        built.scene.wall_particles.size(), config.sph.spacing, built.scene.material->name().c_str(),
-        threads);
+    std::snprintf(buf, sizeof buf,
+                  "%dD %s, %zu particles, %zu wall particles, spacing %.4g m, material %s, %d %s",
+                  Dim, Dim == 2 ? "plane strain" : "slab", built.scene.particles.size(),
+                  built.scene.wall_particles.size(), config.sph.spacing,
+                  built.scene.material->name().c_str(), threads,
+                  threads == 1 ? "thread" : "threads");
     console.line(buf);
     const scenario::ColumnLattice column = scenario::column_lattice(config, Dim);
     if (config.kind == scenario::CaseKind::column &&

@@ -278,7 +278,7 @@ TEST_F(BadCheckpoint, AnotherCaseIsRefused) {
       run_mesosph("run " + on_two + " --set case.end_time=0.01 --resume " + dir_.string(), log), 0)
       << read_text(log);
   EXPECT_NE(
-      read_text(log).find("the checkpoint was written on 1 threads: on 2 the continuation agrees "
+      read_text(log).find("the checkpoint was written on 1 thread: on 2 the continuation agrees "
                           "with an uninterrupted run to round-off"),
       std::string::npos)
       << read_text(log);
