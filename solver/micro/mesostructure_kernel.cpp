@@ -51,7 +51,8 @@ inline __attribute__((always_inline)) HexagonUpdate renewed(const HexagonUpdate 
 
 // The modelling options are template parameters: a run-time blend of both choices would cost
 // arithmetic in every lane.
-template <bool Assemble, bool PerMesoLabel, bool Polyhedron, bool Recreate, bool Renew>
+template <bool Assemble, bool PerMesoLabel, bool Polyhedron, bool Recreate, bool Renew,
+          bool BlockShares = false>
 void advance_all(const OrientationSet& orientations, double* __restrict fields, int stride,
                  const std::array<double, 6>& e, const MesoConstants& k, MesoSums* sums,
                  BlockRange range, BlockSums* block_sums) {
@@ -221,10 +222,12 @@ void advance_all(const OrientationSet& orientations, double* __restrict fields, 
         const double active_share = wm * 0.5 * (fa + fb);
         vol[m] += volume_share;
         act[m] += active_share;
-        block_vol[m] = volume_share;
-        block_act[m] = active_share;
+        if constexpr (BlockShares) {
+          block_vol[m] = volume_share;
+          block_act[m] = active_share;
+        }
       }
-      if (block_sums != nullptr) block_sums[b] = {lanes(block_vol), lanes(block_act)};
+      if constexpr (BlockShares) block_sums[b] = {lanes(block_vol), lanes(block_act)};
     }
     sums->virial = {lanes(s0),       lanes(s1),       lanes(s2),
                     0.5 * lanes(s3), 0.5 * lanes(s4), 0.5 * lanes(s5)};
@@ -292,9 +295,18 @@ void advance_mesostructures(const OrientationSet& orientations, double* fields, 
   const bool polyhedron = constants.volume_polyhedron != 0.0;
   const auto run = [&]<bool PerMeso, bool Poly>() {
     const auto with = [&]<bool Recreate, bool Renew>() {
+      if constexpr (!Recreate && !Renew) {
+        // Only where blocks can wait (RveModel::has_free_strain_bound): the block shares cost a
+        // store and two horizontal sums per block, paid only when asked for.
+        if (sums != nullptr && block_sums != nullptr) {
+          advance_all<true, PerMeso, Poly, false, false, true>(
+              orientations, fields, stride, strain_compression, constants, sums, range, block_sums);
+          return;
+        }
+      }
       if (sums != nullptr) {
         advance_all<true, PerMeso, Poly, Recreate, Renew>(
-            orientations, fields, stride, strain_compression, constants, sums, range, block_sums);
+            orientations, fields, stride, strain_compression, constants, sums, range, nullptr);
       } else {
         advance_all<false, PerMeso, Poly, Recreate, Renew>(
             orientations, fields, stride, strain_compression, constants, nullptr, range, nullptr);

@@ -40,6 +40,13 @@ bool is_zero(const std::array<double, 6>& v) {
   return v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0 && v[3] == 0.0 && v[4] == 0.0 && v[5] == 0.0;
 }
 
+// RveState::open_blocks.
+int count_open_blocks(const std::vector<BlockWait>& blocks) {
+  return static_cast<int>(std::count_if(blocks.begin(), blocks.end(), [](const BlockWait& w) {
+    return w.free_strain > 0.0 || !is_zero(w.pending);
+  }));
+}
+
 double mean_compression(const RveState& state) {
   return (state.stress_compression[0] + state.stress_compression[1] + state.stress_compression[2]) /
          3.0;
@@ -115,6 +122,13 @@ RveModel::RveModel(const MicroParameters& parameters,
   closure_amplification_ =
       open_hexagon_amplification(parameters_.kt_over_kn, constants_.hexagon.closure_g2);
   blocks_wait_ = parameters_.lazy_open_blocks && has_free_strain_bound();
+  least_block_weight_ = std::numeric_limits<double>::infinity();
+  for (int first = 0; first < orientations_->size(); first += meso_block) {
+    double weight = 0.0;
+    for (int m = first; m < std::min(first + meso_block, orientations_->size()); ++m)
+      weight += orientations_->weight(m);
+    least_block_weight_ = std::min(least_block_weight_, weight);
+  }
   Frame identity;
   identity.n = Eigen::Vector3d::UnitX();
   identity.t = Eigen::Vector3d::UnitY();
@@ -320,9 +334,10 @@ void RveModel::update_blocks(RveState& state, const std::array<double, 6>& strai
   const auto waits_fresh = [&](int b) {
     return block(b).free_strain > 0.0 && increment_norm < block(b).free_strain;
   };
-  // Advances blocks [first, end) by `strain` and adds their sums to `total`.
+  // Advances blocks [first, end) by `strain` and adds their sums to `total`. `closed`: none of
+  // them has a bound or strain pending, so only those left without contribution are settled.
   MesoSums total;
-  const auto advance = [&](int first, int end, const std::array<double, 6>& strain) {
+  const auto advance = [&](int first, int end, const std::array<double, 6>& strain, bool closed) {
     const int count = substep_count(strain);
     std::array<double, 6> sub = strain;
     for (double& x : sub) x /= count;
@@ -336,9 +351,37 @@ void RveModel::update_blocks(RveState& state, const std::array<double, 6>& strai
     for (std::size_t c = 0; c < 6; ++c) total.virial[c] += sums.virial[c];
     total.volume += sums.volume;
     total.active += sums.active;
-    for (int b = first; b < end; ++b)
-      settle_block(state, b, block_sums[static_cast<std::size_t>(b)]);
+    for (int b = first; b < end; ++b) {
+      const BlockSums& share = block_sums[static_cast<std::size_t>(b)];
+      if (!closed || share.active == 0.0) settle_block(state, b, share);
+    }
   };
+  if (state.open_blocks == 0) {
+    // Nothing open: the RVE in one run, as without the blocks' wait. While less than half a
+    // block's weight of it was inactive before the step, the run skips the blocks' shares; if
+    // the step leaves more inactive, the blocks are then read from the fields once.
+    if (1.0 - state.active_fraction < 0.5 * least_block_weight_) {
+      const int count = substep_count(strain_compression);
+      std::array<double, 6> sub = strain_compression;
+      for (double& x : sub) x /= count;
+      substeps(state, sub, count);
+      if (1.0 - state.active_fraction >= 0.5 * least_block_weight_) {
+        refresh_blocks(state);
+        if (state.active_fraction == 0.0) refresh_free_strain(state);
+      }
+      if (counts) *counts = {blocks, 0};
+      return;
+    }
+    advance(0, blocks, strain_compression, true);
+    int open = 0;
+    for (int b = 0; b < blocks; ++b)
+      if (block_sums[static_cast<std::size_t>(b)].active == 0.0 && block(b).free_strain > 0.0)
+        ++open;
+    state.open_blocks = open;
+    finish(state, total);
+    if (counts) *counts = {blocks, 0};
+    return;
+  }
   int advanced = 0, waited = 0;
   for (int b = 0; b < blocks;) {
     BlockWait& w = block(b);
@@ -352,7 +395,7 @@ void RveModel::update_blocks(RveState& state, const std::array<double, 6>& strai
       // A run of blocks that take this increment as it is: one call, the increment's sub-steps.
       int end = b + 1;
       while (end < blocks && is_zero(block(end).pending) && !waits_fresh(end)) ++end;
-      advance(b, end, strain_compression);
+      advance(b, end, strain_compression, false);
       advanced += end - b, b = end;
       continue;
     }
@@ -364,9 +407,10 @@ void RveModel::update_blocks(RveState& state, const std::array<double, 6>& strai
       ++waited, ++b;
       continue;
     }
-    advance(b, b + 1, strain);  // the block catches up, in the sub-steps of its own strain
+    advance(b, b + 1, strain, false);  // the block catches up, in the sub-steps of its strain
     ++advanced, ++b;
   }
+  state.open_blocks = count_open_blocks(state.blocks);
   finish(state, total);
   if (counts) *counts = {advanced, waited};
 }
@@ -391,6 +435,7 @@ void RveModel::refresh_blocks(RveState& state) const {
     settle_block(state, b, sums);
     state.blocks[static_cast<std::size_t>(b)].pending = pending;
   }
+  state.open_blocks = count_open_blocks(state.blocks);
 }
 
 void RveModel::finish(RveState& state, MesoSums sums) const {
@@ -425,6 +470,7 @@ void RveModel::refresh_free_strain(RveState& state) const {
     return;
   }
   if (!state.blocks.empty()) {
+    state.open_blocks = count_open_blocks(state.blocks);
     // The RVE may wait as long as every block may: while the strain it accumulates stays below
     // each block's bound less what that block already holds (the triangle inequality).
     double least = std::numeric_limits<double>::infinity();

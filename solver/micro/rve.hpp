@@ -80,6 +80,10 @@ struct RveState {
   double free_strain = 0.0;
   // One per block of the state where the blocks' wait applies, else empty.
   std::vector<BlockWait> blocks;
+  // Blocks with a bound or strain pending. While 0 the update advances the RVE in one run and
+  // reads `blocks` only for blocks its advance leaves with no contribution. Recomputed from
+  // `blocks`, not checkpointed.
+  int open_blocks = 0;
 
   double& at(MesoField f, int m) { return fields[meso_index(f, m)]; }
   double value(MesoField f, int m) const { return fields[meso_index(f, m)]; }
@@ -170,8 +174,8 @@ class RveModel {
 
   // Recomputes the cached averages of `state` from its fields (after loading a checkpoint).
   void refresh(RveState& state) const;
-  // Recomputes only state.free_strain, from the fields (and the blocks' waits where they apply),
-  // to the bit as the update left it.
+  // Recomputes only state.free_strain (and state.open_blocks), from the fields (and the blocks'
+  // waits where they apply), to the bit as the update left it.
   void refresh_free_strain(RveState& state) const;
   // Whether states of this model carry RveState::blocks.
   bool blocks_wait() const { return blocks_wait_; }
@@ -227,6 +231,7 @@ class RveModel {
   std::shared_ptr<const CapillaryModel> capillary_;
   double closure_amplification_ = 0.0;
   bool blocks_wait_ = false;
+  double least_block_weight_ = 0.0;  // the least orientation weight of a block
 };
 
 // Symmetric 3x3 <-> (xx, yy, zz, xy, xz, yz).

@@ -348,10 +348,14 @@ TEST(CheckpointResume, AFormatFourMaterialTakesUpItsBlocksWithNothingPending) {
     const micro::RveState &a = rve.state(i), &b = taken.state(i);
     ASSERT_EQ(a.fields, b.fields);
     ASSERT_EQ(a.blocks.size(), b.blocks.size());
+    EXPECT_EQ(b.open_blocks, a.open_blocks);
     for (std::size_t k = 0; k < a.blocks.size(); ++k) {
       // A waiting block's fields are those its bound was taken from.
       EXPECT_EQ(b.blocks[k].free_strain, a.blocks[k].free_strain) << i << " " << k;
-      EXPECT_NEAR(b.blocks[k].volume, a.blocks[k].volume, 1e-12 * a.blocks[k].volume);
+      // The volume of a block that may wait (the only one it is read for).
+      if (a.blocks[k].free_strain > 0.0) {
+        EXPECT_NEAR(b.blocks[k].volume, a.blocks[k].volume, 1e-12 * a.blocks[k].volume);
+      }
       for (double x : b.blocks[k].pending) EXPECT_EQ(x, 0.0);
       open_blocks += a.blocks[k].free_strain > 0.0 ? 1 : 0;
     }
