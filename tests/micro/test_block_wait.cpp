@@ -17,6 +17,7 @@
 #include "solver/micro/mesostructure.hpp"
 #include "solver/micro/parameters.hpp"
 #include "solver/micro/rve.hpp"
+#include "tests/support/random_strain.hpp"
 
 namespace mesosph::micro {
 namespace {
@@ -31,14 +32,7 @@ MicroParameters without_block_wait() {
   return p;
 }
 
-Eigen::Matrix3d random_direction(std::mt19937& random) {
-  std::normal_distribution<double> normal;
-  Eigen::Matrix3d e;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) e(i, j) = normal(random);
-  e = 0.5 * (e + e.transpose());
-  return e / e.norm();
-}
+using testing::random_direction;
 
 // Extension along x under lateral compression, from 1 kPa, in steps of 1e-6: the meso-structures
 // along x open, those across it stay loaded.

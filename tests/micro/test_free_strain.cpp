@@ -16,6 +16,7 @@
 #include "solver/micro/mesostructure.hpp"
 #include "solver/micro/parameters.hpp"
 #include "solver/micro/rve.hpp"
+#include "tests/support/random_strain.hpp"
 
 namespace mesosph::micro {
 namespace {
@@ -24,14 +25,7 @@ std::shared_ptr<const OrientationSet> grid(int count) {
   return std::make_shared<const OrientationSet>(OrientationSet::quadrature(count, 3));
 }
 
-Eigen::Matrix3d random_direction(std::mt19937& random) {
-  std::normal_distribution<double> normal;
-  Eigen::Matrix3d e;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) e(i, j) = normal(random);
-  e = 0.5 * (e + e.transpose());
-  return e / e.norm();
-}
+using testing::random_direction;
 
 // Extension paths from 1 kPa, applied in steps of 1e-5, that leave every meso-structure open:
 // isotropic, and two uneven ones (extension mostly along x; extension with shear), which leave
