@@ -308,6 +308,14 @@ int RveModel::substep_count(const std::array<double, 6>& strain_compression) con
   return std::max(1, static_cast<int>(std::ceil(largest / parameters_.max_strain_increment)));
 }
 
+void RveModel::advance_whole(RveState& state,
+                             const std::array<double, 6>& strain_compression) const {
+  const int count = substep_count(strain_compression);
+  std::array<double, 6> sub = strain_compression;
+  for (double& x : sub) x /= count;
+  substeps(state, sub, count);
+}
+
 void RveModel::settle_block(RveState& state, int b, const BlockSums& sums) const {
   BlockWait& block = state.blocks[static_cast<std::size_t>(b)];
   block.pending = {};
@@ -361,10 +369,7 @@ void RveModel::update_blocks(RveState& state, const std::array<double, 6>& strai
     // block's weight of it was inactive before the step, the run skips the blocks' shares; if
     // the step leaves more inactive, the blocks are then read from the fields once.
     if (1.0 - state.active_fraction < 0.5 * least_block_weight_) {
-      const int count = substep_count(strain_compression);
-      std::array<double, 6> sub = strain_compression;
-      for (double& x : sub) x /= count;
-      substeps(state, sub, count);
+      advance_whole(state, strain_compression);
       if (1.0 - state.active_fraction >= 0.5 * least_block_weight_) {
         refresh_blocks(state);
         if (state.active_fraction == 0.0) refresh_free_strain(state);
@@ -585,10 +590,7 @@ Eigen::Matrix3d RveModel::update(RveState& state, const Eigen::Matrix3d& strain_
     update_blocks(state, compression, counts);
     return stress(state);
   }
-  const int count = substep_count(compression);
-  std::array<double, 6> sub = compression;
-  for (double& x : sub) x /= count;
-  substeps(state, sub, count);
+  advance_whole(state, compression);
   if (counts) *counts = {state.stride / meso_block, 0};
   return stress(state);
 }

@@ -220,6 +220,8 @@ class RveModel {
   // Block b after an advance that left it these sums.
   void settle_block(RveState& state, int b, const BlockSums& sums) const;
   int substep_count(const std::array<double, 6>& strain_compression) const;
+  // Every meso-structure by `strain_compression`, in its sub-steps, then the RVE's sums.
+  void advance_whole(RveState& state, const std::array<double, 6>& strain_compression) const;
   void finish(RveState& state, MesoSums sums) const;
 
   MicroParameters parameters_;
