@@ -13,6 +13,7 @@ option(MESOSPH_BUILD_VIZ "Build the VTK pipeline (viz/) and the commands that re
 option(MESOSPH_NATIVE "Tune for the build machine (-march=native)" ON)
 option(MESOSPH_VEC_REPORT "Print GCC's vectorisation report for the meso-structure kernel" OFF)
 option(MESOSPH_FUZZ "Build only the case-file fuzz target (clang, libFuzzer; scripts/fuzz.sh)" OFF)
+option(MESOSPH_PCH "Precompile the third-party headers that most files include" ON)
 
 # A build of its own (build/fuzz): the reader and toml++, none of the rest's dependencies.
 if(MESOSPH_FUZZ)
@@ -32,6 +33,33 @@ target_compile_options(mesosph_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 if(MESOSPH_NATIVE)
   add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-march=native>)
 endif()
+
+# Parsing Eigen, GoogleTest, CLI11, VTK and the standard library is most of a file's compile time
+# (6.5 of 9.8 s for a test file under the sanitizers): each target parses them once, into a
+# precompiled header. Only third-party headers go in, so a file that forgets an include still
+# fails to build with MESOSPH_PCH=OFF. Files with compile options of their own (the vectorised
+# kernels) are left out: a header precompiled under other flags is not theirs to use.
+set(MESOSPH_PCH_STD <algorithm> <array> <cmath> <cstdint> <cstdio> <filesystem> <fstream>
+    <iostream> <memory> <sstream> <stdexcept> <string> <vector>)
+# libstdc++'s char_traits.h silences three middle-end warnings that its own string code raises
+# falsely when inlined; GCC 12 does not carry a header's #pragma GCC diagnostic into a precompiled
+# header, so with one these warnings fire on every std::string concatenation. They are turned off
+# as the header meant them to be.
+if(MESOSPH_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(mesosph_warnings INTERFACE
+                         -Wno-array-bounds -Wno-stringop-overflow -Wno-stringop-overread)
+endif()
+function(mesosph_precompile_headers target)
+  list(PREPEND ARGN ${MESOSPH_PCH_STD} <Eigen/Dense>)
+  if(MESOSPH_PCH)
+    # Per language: the headers are C++, and a target may also hold C files. A header's closing
+    # angle bracket would close the generator expression: it is written $<ANGLE-R>.
+    list(TRANSFORM ARGN REPLACE ">$" "$<ANGLE-R>" OUTPUT_VARIABLE headers)
+    list(TRANSFORM headers PREPEND "$<$<COMPILE_LANGUAGE:CXX>:")
+    list(TRANSFORM headers APPEND ">")
+    target_precompile_headers(${target} PRIVATE ${headers})
+  endif()
+endfunction()
 
 add_subdirectory(solver)
 if(MESOSPH_BUILD_VIZ)

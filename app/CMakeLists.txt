@@ -5,6 +5,7 @@ if(NOT MESOSPH_BUILD_VIZ)
 endif()
 add_executable(mesosph ${MESOSPH_APP_SOURCES})
 target_link_libraries(mesosph PRIVATE mesosph_solver CLI11::CLI11 mesosph_warnings)
+mesosph_precompile_headers(mesosph <CLI/CLI.hpp>)
 if(MESOSPH_BUILD_VIZ)
   target_link_libraries(mesosph PRIVATE mesosph_viz)
   target_compile_definitions(mesosph PRIVATE MESOSPH_HAVE_VIZ=1

@@ -9,6 +9,16 @@ function(mesosph_test_suite name)
   endif()
   add_executable(mesosph_${name}_tests ${sources})
   target_link_libraries(mesosph_${name}_tests PRIVATE ${ARGN} GTest::gtest_main mesosph_warnings)
+  # Suites that link the same libraries compile with the same macros, which a precompiled header
+  # requires: they share the first one's.
+  string(MAKE_C_IDENTIFIER "mesosph_test_pch_${ARGN}" owner_key)
+  get_property(owner GLOBAL PROPERTY ${owner_key})
+  if(MESOSPH_PCH AND owner)
+    target_precompile_headers(mesosph_${name}_tests REUSE_FROM ${owner})
+  else()
+    mesosph_precompile_headers(mesosph_${name}_tests <gtest/gtest.h>)
+    set_property(GLOBAL PROPERTY ${owner_key} mesosph_${name}_tests)
+  endif()
   target_compile_definitions(mesosph_${name}_tests PRIVATE
                              MESOSPH_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/reference"
                              MESOSPH_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"

@@ -23,6 +23,7 @@ target_include_directories(mesosph_viz SYSTEM PUBLIC ${MESOSPH_OSMESA_INCLUDE_DI
 # VTK's headers are SYSTEM includes through its imported targets; their warnings do not count.
 target_link_libraries(mesosph_viz PUBLIC mesosph_solver ${VTK_LIBRARIES} ${MESOSPH_OSMESA_LIBRARY}
                       ${CMAKE_DL_LIBS} PRIVATE mesosph_warnings)
+mesosph_precompile_headers(mesosph_viz <vtkNew.h> <vtkPolyData.h> <vtkSmartPointer.h>)
 target_compile_definitions(mesosph_viz PRIVATE
                            MESOSPH_DEJAVU_SANS_FILE="${MESOSPH_DEJAVU_SANS_FILE}")
 # Registers VTK's object factories (OpenGL renderers, FreeType text, 2D context device).

@@ -3,6 +3,7 @@ file(GLOB MESOSPH_MICRO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 add_library(mesosph_micro STATIC ${MESOSPH_MICRO_SOURCES})
 target_include_directories(mesosph_micro PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mesosph_micro PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE mesosph_warnings)
+mesosph_precompile_headers(mesosph_micro)
 
 # The meso-structure loop must vectorise (notes/meso-kernel-cost.md): -fno-trapping-math lets
 # GCC 12 if-convert the blended elastic/plastic branches without changing any result.
@@ -16,16 +17,19 @@ target_link_libraries(mesosph_micro PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIV
 # results bit for bit.
 set_source_files_properties(
   ${CMAKE_CURRENT_SOURCE_DIR}/mesostructure_kernel.cpp PROPERTIES COMPILE_OPTIONS
-  "-fno-trapping-math;-funroll-loops;-fschedule-insns;-fsched-pressure;-fira-region=one")
+  "-fno-trapping-math;-funroll-loops;-fschedule-insns;-fsched-pressure;-fira-region=one"
+  SKIP_PRECOMPILE_HEADERS ON)
 # The capillary bridges' labels (RveModel::add_capillary_virial) are selects on a comparison
 # per meso-structure; under GCC's default trapping semantics they are not if-converted without
 # AVX-512's masks, and the loop stays scalar on AVX2. Same results bit for bit.
 set_source_files_properties(
-  ${CMAKE_CURRENT_SOURCE_DIR}/rve.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
+  ${CMAKE_CURRENT_SOURCE_DIR}/rve.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math"
+  SKIP_PRECOMPILE_HEADERS ON)
 # The capillary bridges' block: without errno, the square roots of its first loop are one vector
 # instruction instead of a call each, and the loop vectorises. Same results bit for bit.
 set_source_files_properties(
-  ${CMAKE_CURRENT_SOURCE_DIR}/capillary.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+  ${CMAKE_CURRENT_SOURCE_DIR}/capillary.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno"
+  SKIP_PRECOMPILE_HEADERS ON)
 if(MESOSPH_VEC_REPORT)
   set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/mesostructure_kernel.cpp APPEND PROPERTY
                COMPILE_OPTIONS "-fopt-info-vec-optimized")
