@@ -398,6 +398,10 @@ CaseConfig read(const toml::table& root, const std::string& file) {
     s.neighbour_skin = t.number("neighbour_skin", c.dimension == 3 ? 0.1 : 0.0, 0.0, 1.0);
     const auto rate = t.choice("stress_rate", "green_naghdi", {"green_naghdi", "jaumann"});
     s.stress_rate = rate == "jaumann" ? sph::StressRate::jaumann : sph::StressRate::green_naghdi;
+    s.mid_step_rotation = t.choice("mid_step_rotation", "polar_of_mid_f",
+                                   {"polar_of_mid_f", "half_way"}) == "half_way"
+                              ? sph::MidStepRotation::half_way
+                              : sph::MidStepRotation::polar_of_mid_f;
     s.continuity = t.choice("continuity", "mass", {"mass", "volume"}) == "volume"
                        ? sph::ContinuityForm::volume
                        : sph::ContinuityForm::mass;

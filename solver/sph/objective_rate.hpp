@@ -2,9 +2,11 @@
 // Objective stress rates. Green-Naghdi (Eq. 36): the stress is updated in the frame that rotates
 // with R from the polar decomposition F = R U. Jaumann: the frame rotates with the spin W, through
 // the Hughes-Winget increment Q = (I - W dt/2)^-1 (I + W dt/2), exactly orthogonal.
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <cmath>
 
+#include "solver/sph/sph_parameters.hpp"
 #include "solver/sph/vector_types.hpp"
 
 namespace mesosph::sph {
@@ -68,6 +70,17 @@ inline Mat3 polar_rotation(const Mat<Dim>& f) {
   return r;
 }
 
+// The rotation half-way from a to b on the shortest path, a exp(log(a^T b) / 2): the relative
+// rotation a^T b as a unit quaternion (cos t/2, sin t/2 n) with cos t/2 >= 0, plus the identity,
+// points along (cos t/4, sin t/4 n).
+inline Mat3 half_way_rotation(const Mat3& a, const Mat3& b) {
+  Eigen::Quaterniond q{Mat3(a.transpose() * b)};
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();
+  q.w() += 1.0;
+  q.normalize();
+  return a * q.toRotationMatrix();
+}
+
 inline Mat3 jaumann_increment(const Mat3& spin, double dt) {
   const Mat3 identity = Mat3::Identity();
   return (identity - 0.5 * dt * spin).inverse() * (identity + 0.5 * dt * spin);
@@ -96,7 +109,8 @@ struct ObjectiveStep {
 template <int Dim>
 inline ObjectiveStep begin_objective_step(const Mat3& stress, Mat<Dim>& deformation_gradient,
                                           Mat3& material_frame, const Mat<Dim>& velocity_gradient,
-                                          double dt, bool green_naghdi, bool track_frame = false) {
+                                          double dt, bool green_naghdi, bool track_frame = false,
+                                          MidStepRotation mid = MidStepRotation::polar_of_mid_f) {
   const Mat<Dim>& l = velocity_gradient;
   const Mat3 rate = embed3<Dim>(Mat<Dim>(0.5 * (l + l.transpose())));
   const Mat<Dim> f_old = deformation_gradient;
@@ -116,8 +130,9 @@ inline ObjectiveStep begin_objective_step(const Mat3& stress, Mat<Dim>& deformat
     // Eq. 36: the frame of R (F = R U); the strain increment is pulled back with the mid-step R.
     // R of the old F is the last step's new R.
     r_old = material_frame;
-    r_mid = polar_rotation<Dim>(Mat<Dim>(0.5 * (f_old + f_new)));
     r_new = polar_rotation<Dim>(f_new);
+    r_mid = mid == MidStepRotation::half_way ? half_way_rotation(r_old, r_new)
+                                             : polar_rotation<Dim>(Mat<Dim>(0.5 * (f_old + f_new)));
     material_frame = r_new;
   } else {
     // Jaumann in a tracked frame: the frame rotates with the spin W.

@@ -701,9 +701,9 @@ void Simulation<Dim>::update_stress(double dt) {
   rotation_scratch_.resize(p.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const ObjectiveStep s =
-        begin_objective_step<Dim>(p.stress[i], p.deformation_gradient[i], p.material_frame[i],
-                                  p.velocity_gradient[i], dt, green_naghdi, track_frame);
+    const ObjectiveStep s = begin_objective_step<Dim>(
+        p.stress[i], p.deformation_gradient[i], p.material_frame[i], p.velocity_gradient[i], dt,
+        green_naghdi, track_frame, scene_.sph.mid_step_rotation);
     material_frame_stress_[i] = s.frame_stress;
     strain_increment_[i] = s.strain_increment;
     rotation_scratch_[i] = s.rotate_back;

@@ -4,6 +4,13 @@
 namespace mesosph::sph {
 
 enum class StressRate { green_naghdi, jaumann };
+// The Green-Naghdi step's mid-step rotation, which pulls the strain increment back into the
+// material frame (Eq. 36 leaves its discretisation open). Both are second order in dt and differ
+// by O(dt^2):
+//   polar_of_mid_f: R of the polar decomposition of (F_old + F_new) / 2;
+//   half_way:       the rotation half-way from the old R to the new one on the shortest path,
+//                   which spares one polar decomposition per particle and step in 3D.
+enum class MidStepRotation { polar_of_mid_f, half_way };
 
 // The continuity equation's SPH form.
 //   mass:   d rho_i / dt = sum_j m_j v_ij . grad_i W_ij            (Eq. 5 as printed)
@@ -36,6 +43,7 @@ struct SphParameters {
   double viscosity_beta = 0.0;
   double viscosity_epsilon = 0.1;  // the paper's 0.1 h singularity guard
   StressRate stress_rate = StressRate::green_naghdi;
+  MidStepRotation mid_step_rotation = MidStepRotation::polar_of_mid_f;
   ContinuityForm continuity = ContinuityForm::mass;
   WallDensity wall_density = WallDensity::material;
   // Two material particles closer than this fraction of dx have clumped (the tensile or the

@@ -8,22 +8,24 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "solver/material/linear_elastic.hpp"
 
 namespace mesosph::sph {
 namespace {
 
-Mat3 integrate(const Mat<2>& velocity_gradient, double duration, int steps, bool green_naghdi,
+template <int Dim>
+Mat3 integrate(const Mat<Dim>& velocity_gradient, double duration, int steps, bool green_naghdi,
                const Mat3& initial, const material::ElasticParameters& elastic,
-               bool track_frame = false) {
+               bool track_frame = false, MidStepRotation mid = MidStepRotation::polar_of_mid_f) {
   Mat3 stress = initial;
-  Mat<2> f = Mat<2>::Identity();
+  Mat<Dim> f = Mat<Dim>::Identity();
   Mat3 material_frame = Mat3::Identity();
   const double dt = duration / steps;
   for (int s = 0; s < steps; ++s) {
-    const ObjectiveStep step = begin_objective_step<2>(stress, f, material_frame, velocity_gradient,
-                                                       dt, green_naghdi, track_frame);
+    const ObjectiveStep step = begin_objective_step<Dim>(
+        stress, f, material_frame, velocity_gradient, dt, green_naghdi, track_frame, mid);
     const Mat3 frame =
         step.frame_stress + material::hooke_increment(elastic, step.strain_increment);
     stress = step.rotate_back * frame * step.rotate_back.transpose();
@@ -37,7 +39,7 @@ TEST(ObjectiveRate, JaumannSimpleShearOscillatesAsGSinGamma) {
   Mat<2> l = Mat<2>::Zero();
   l(0, 1) = 1.0;  // shear rate 1/s
   for (double gamma : {1.0, 2.0, 3.5}) {
-    const Mat3 s = integrate(l, gamma, 20000, false, Mat3::Zero(), e);
+    const Mat3 s = integrate<2>(l, gamma, 20000, false, Mat3::Zero(), e);
     EXPECT_NEAR(s(0, 1) / g, std::sin(gamma), 2e-3) << "gamma = " << gamma;
     EXPECT_NEAR(s(0, 0) / g, 1.0 - std::cos(gamma), 2e-3);
   }
@@ -50,7 +52,7 @@ TEST(ObjectiveRate, JaumannInATrackedFrameGivesTheSameRate) {
   Mat<2> l = Mat<2>::Zero();
   l(0, 1) = 1.0;
   for (double gamma : {1.0, 3.5}) {
-    const Mat3 s = integrate(l, gamma, 20000, false, Mat3::Zero(), e, true);
+    const Mat3 s = integrate<2>(l, gamma, 20000, false, Mat3::Zero(), e, true);
     EXPECT_NEAR(s(0, 1) / g, std::sin(gamma), 2e-3) << "gamma = " << gamma;
     EXPECT_NEAR(s(0, 0) / g, 1.0 - std::cos(gamma), 2e-3);
   }
@@ -63,7 +65,7 @@ TEST(ObjectiveRate, GreenNaghdiSimpleShearStaysMonotonic) {
   l(0, 1) = 1.0;
   double previous = 0.0;
   for (double gamma : {1.0, 2.0, 4.0, 8.0}) {
-    const Mat3 s = integrate(l, gamma, 20000, true, Mat3::Zero(), e);
+    const Mat3 s = integrate<2>(l, gamma, 20000, true, Mat3::Zero(), e);
     EXPECT_GT(s(0, 1), previous) << "gamma = " << gamma;
     previous = s(0, 1);
   }
@@ -73,9 +75,53 @@ TEST(ObjectiveRate, GreenNaghdiSimpleShearStaysMonotonic) {
     const double b = std::atan(gamma / 2.0);
     const double closed =
         2.0 * std::cos(2 * b) * (2 * b - 2 * std::tan(2 * b) * std::log(std::cos(b)) - std::tan(b));
-    const Mat3 s = integrate(l, gamma, 40000, true, Mat3::Zero(), e);
-    EXPECT_NEAR(s(0, 1) / g, closed, 2e-3 * std::abs(closed)) << "gamma = " << gamma;
+    for (MidStepRotation mid : {MidStepRotation::polar_of_mid_f, MidStepRotation::half_way}) {
+      const Mat3 s = integrate<2>(l, gamma, 40000, true, Mat3::Zero(), e, false, mid);
+      EXPECT_NEAR(s(0, 1) / g, closed, 2e-3 * std::abs(closed)) << "gamma = " << gamma;
+    }
   }
+}
+
+TEST(ObjectiveRate, HalfWayRotationIsTheGeodesicMidpoint) {
+  // b = a Rot(t, n) -> a Rot(t / 2, n), for turns up to nearly pi; past pi the shorter way round
+  // is -(2 pi - t).
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int sample = 0; sample < 200; ++sample) {
+    const Vec<3> axis_a = Vec<3>(unit(random), unit(random), unit(random)).normalized();
+    const Vec<3> n = Vec<3>(unit(random), unit(random), unit(random)).normalized();
+    const Mat3 a = Eigen::AngleAxisd(3.0 * unit(random), axis_a).toRotationMatrix();
+    const double t = 3.1 * std::abs(unit(random));
+    const Mat3 b = a * Eigen::AngleAxisd(t, n).toRotationMatrix();
+    const Mat3 expected = a * Eigen::AngleAxisd(0.5 * t, n).toRotationMatrix();
+    EXPECT_LT((half_way_rotation(a, b) - expected).norm(), 1e-14) << "turn " << t;
+    const Mat3 long_way = a * Eigen::AngleAxisd(2.0 * std::numbers::pi - t, n).toRotationMatrix();
+    const Mat3 short_mid = a * Eigen::AngleAxisd(-0.5 * t, n).toRotationMatrix();
+    EXPECT_LT((half_way_rotation(a, long_way) - short_mid).norm(), 1e-14) << "turn " << t;
+  }
+  EXPECT_LT((half_way_rotation(Mat3::Identity(), Mat3::Identity()) - Mat3::Identity()).norm(),
+            1e-16);
+}
+
+TEST(ObjectiveRate, HalfWayMidStepRotationConvergesToThePolarOneAtSecondOrder) {
+  // A 3D flow of shear, stretch and spin to a strain of order one: the two mid-step rotations
+  // give stresses that differ by O(dt^2) (a quarter per halving of dt), and each converges.
+  const material::ElasticParameters e{1000.0, 2.6e6, 0.3};
+  Mat<3> l;
+  l << 0.2, 1.0, 0.3, -0.4, -0.1, 0.5, 0.2, -0.6, -0.1;
+  Mat3 initial = Mat3::Zero();
+  initial.diagonal() << -2e4, -3e4, -1e4;
+  std::vector<double> gap;
+  for (int steps : {250, 500, 1000}) {
+    const Mat3 polar =
+        integrate<3>(l, 1.5, steps, true, initial, e, false, MidStepRotation::polar_of_mid_f);
+    const Mat3 half =
+        integrate<3>(l, 1.5, steps, true, initial, e, false, MidStepRotation::half_way);
+    gap.push_back((half - polar).norm() / polar.norm());
+  }
+  EXPECT_GT(gap[0], 1e-9);  // the two are different discretisations
+  EXPECT_LT(gap[0], 1e-4);
+  for (int k = 1; k < 3; ++k) EXPECT_NEAR(gap[k - 1] / gap[k], 4.0, 0.4) << k;
 }
 
 TEST(ObjectiveRate, RigidRotationRotatesTheStress) {
@@ -95,7 +141,7 @@ TEST(ObjectiveRate, RigidRotationRotatesTheStress) {
   r(1, 1) = std::cos(angle);
   const Mat3 expected = r * initial * r.transpose();
   for (bool gn : {true, false}) {
-    const Mat3 s = integrate(spin, angle, 4000, gn, initial, e);
+    const Mat3 s = integrate<2>(spin, angle, 4000, gn, initial, e);
     EXPECT_LT((s - expected).norm() / expected.norm(), 1e-3) << (gn ? "Green-Naghdi" : "Jaumann");
   }
 }

@@ -27,6 +27,10 @@ TEST(CaseFile, ReadsAValidCase) {
   EXPECT_EQ(c.sph.wall_density, sph::WallDensity::material);
   EXPECT_EQ(parse_case(kValid, "valid.toml", {"sph.wall_density=\"neighbours\""}).sph.wall_density,
             sph::WallDensity::neighbours);
+  EXPECT_EQ(c.sph.mid_step_rotation, sph::MidStepRotation::polar_of_mid_f);
+  EXPECT_EQ(parse_case(kValid, "valid.toml", {"sph.mid_step_rotation=\"half_way\""})
+                .sph.mid_step_rotation,
+            sph::MidStepRotation::half_way);
 }
 
 // Non-ASCII text is refused outside comments only: after multi-line strings, after a '#' in a
