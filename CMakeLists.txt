@@ -43,8 +43,8 @@ set(MESOSPH_PCH_STD <algorithm> <array> <cmath> <cstdint> <cstdio> <filesystem> 
     <iostream> <memory> <sstream> <stdexcept> <string> <vector>)
 # libstdc++'s char_traits.h silences three middle-end warnings that its own string code raises
 # falsely when inlined; GCC 12 does not carry a header's #pragma GCC diagnostic into a precompiled
-# header, so with one these warnings fire on every std::string concatenation. They are turned off
-# as the header meant them to be.
+# header, so with one they fire on sound std::string code (a concatenation, a push_back of a
+# literal: four places here). They are turned off as the header meant them to be.
 if(MESOSPH_PCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(mesosph_warnings INTERFACE
                          -Wno-array-bounds -Wno-stringop-overflow -Wno-stringop-overread)
