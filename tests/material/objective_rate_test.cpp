@@ -105,7 +105,7 @@ TEST(ObjectiveRate, HalfWayRotationIsTheGeodesicMidpoint) {
 
 TEST(ObjectiveRate, HalfWayMidStepRotationConvergesToThePolarOneAtSecondOrder) {
   // A 3D flow of shear, stretch and spin to a strain of order one: the two mid-step rotations
-  // give stresses that differ by O(dt^2) (a quarter per halving of dt), and each converges.
+  // give stresses that differ by O(dt^2): a quarter per halving of dt.
   const material::ElasticParameters e{1000.0, 2.6e6, 0.3};
   Mat<3> l;
   l << 0.2, 1.0, 0.3, -0.4, -0.1, 0.5, 0.2, -0.6, -0.1;
