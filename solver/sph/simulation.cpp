@@ -178,7 +178,23 @@ void Simulation<Dim>::build_neighbour_lists() {
 }
 
 template <int Dim>
-std::vector<std::uint8_t> Simulation<Dim>::walls_in_reach(double search_radius) const {
+const std::vector<std::uint32_t>& Simulation<Dim>::moving_wall_particles() {
+  const auto& walls = scene_.walls;
+  std::vector<std::uint8_t> moving(walls.size());
+  for (std::size_t i = 0; i < walls.size(); ++i)
+    moving[i] = walls[i].active && walls[i].velocity.squaredNorm() > 0.0;
+  if (moving != moving_walls_) {
+    moving_walls_ = std::move(moving);
+    moving_wall_particles_.clear();
+    const auto& w = scene_.wall_particles;
+    for (std::size_t k = 0; k < w.size(); ++k)
+      if (moving_walls_[w.wall[k]]) moving_wall_particles_.push_back(static_cast<std::uint32_t>(k));
+  }
+  return moving_wall_particles_;
+}
+
+template <int Dim>
+std::vector<std::uint8_t> Simulation<Dim>::walls_in_reach(double search_radius) {
   // A moving wall is out of reach while the box of its dummies lies farther than the search
   // radius from the box of the material in some direction (the lifted gate, once its lowest
   // dummy is above the column): none of its dummies can then have a pair, and it is left out of
@@ -189,23 +205,26 @@ std::vector<std::uint8_t> Simulation<Dim>::walls_in_reach(double search_radius) 
   for (const auto& wall : walls)
     any_moving = any_moving || (wall.active && wall.velocity.squaredNorm() > 0.0);
   if (!any_moving) return reach;
-  const auto box = [](auto&& positions, auto&& include) {
+  const auto box = [](std::size_t count, auto&& position, auto&& include) {
     Vec<Dim> lo = Vec<Dim>::Constant(std::numeric_limits<double>::max());
     Vec<Dim> hi = Vec<Dim>::Constant(std::numeric_limits<double>::lowest());
-    for (std::size_t k = 0; k < positions.size(); ++k) {
+    for (std::size_t k = 0; k < count; ++k) {
       if (!include(k)) continue;
-      lo = lo.cwiseMin(positions[k]);
-      hi = hi.cwiseMax(positions[k]);
+      lo = lo.cwiseMin(position(k));
+      hi = hi.cwiseMax(position(k));
     }
     return std::make_pair(lo, hi);
   };
-  const auto [material_lo, material_hi] =
-      box(scene_.particles.position, [](std::size_t) { return true; });
+  const auto& x = scene_.particles.position;
+  const auto [material_lo, material_hi] = box(
+      x.size(), [&](std::size_t k) { return x[k]; }, [](std::size_t) { return true; });
   const auto& w = scene_.wall_particles;
+  const std::vector<std::uint32_t>& moving = moving_wall_particles();
   for (std::size_t i = 0; i < walls.size(); ++i) {
     if (!walls[i].active || walls[i].velocity.squaredNorm() == 0.0) continue;
-    const auto [lo, hi] =
-        box(w.position, [&](std::size_t k) { return w.wall[k] == static_cast<std::int32_t>(i); });
+    const auto [lo, hi] = box(
+        moving.size(), [&](std::size_t q) { return w.position[moving[q]]; },
+        [&](std::size_t q) { return w.wall[moving[q]] == static_cast<std::int32_t>(i); });
     for (int d = 0; d < Dim; ++d)
       if (lo[d] - material_hi[d] > search_radius || material_lo[d] - hi[d] > search_radius)
         reach[i] = 0;
@@ -281,6 +300,11 @@ void Simulation<Dim>::find_wall_neighbours() {
   wn.begin.assign(m + 1, 0);
   each_pair([&](std::size_t, std::uint32_t s, double) { ++wn.begin[s + 1]; });
   for (std::size_t s = 0; s < m; ++s) wn.begin[s + 1] += wn.begin[s];
+  // The wall particles with a pair: all the extrapolations need. The others, most of the dummies
+  // of a long floor and of the side walls, are left alone.
+  wn.wetted.clear();
+  for (std::size_t s = 0; s < m; ++s)
+    if (wn.begin[s + 1] > wn.begin[s]) wn.wetted.push_back(static_cast<std::uint32_t>(s));
   wn.material.resize(wn.begin[m]);
   wn.value.resize(wn.begin[m]);
   wn.fill.assign(wn.begin.begin(), wn.begin.end() - 1);
@@ -338,13 +362,16 @@ void Simulation<Dim>::extrapolate_wall_state() {
   sw.inverse_density.resize(m);
   sw.kernel_sum.resize(m);
   sw.stress.resize(m);
-  sw.wetted.resize(m);
   sw.coulomb_normal.resize(m);
   const auto& wn = wall_neighbours_;
-  const std::ptrdiff_t walls = static_cast<std::ptrdiff_t>(m);
-#pragma omp parallel for schedule(dynamic, 256)
+  // Only the particles with a pair are visited: the flags of the others go back to 0, those of
+  // the last step's wetted particles by their own list.
+  sw.wetted.assign(m, 0);
+  for (const std::uint32_t k : wetted_wall_particles_) w.wetted[k] = 0;
+  const std::ptrdiff_t walls = static_cast<std::ptrdiff_t>(wn.wetted.size());
+#pragma omp parallel for schedule(dynamic, 64)
   for (std::ptrdiff_t ws = 0; ws < walls; ++ws) {
-    const std::size_t s = static_cast<std::size_t>(ws);
+    const std::size_t s = wn.wetted[ws];
     const std::uint32_t k = active_wall_index_[wall_order[s]];
     const Vec<Dim> xw = wall_positions[s];
     double sum_w = 0.0;
@@ -363,10 +390,7 @@ void Simulation<Dim>::extrapolate_wall_state() {
       sum_hydrostatic += wij * sorted_.density[j] * scene_.gravity.dot(xw - positions[j]);
     }
     sw.kernel_sum[s] = sum_w;
-    if (sum_w <= 0.0) {
-      w.wetted[k] = sw.wetted[s] = 0;
-      continue;
-    }
+    if (sum_w <= 0.0) continue;
     const Wall<Dim>& wall = scene_.walls[w.wall[k]];
     w.wetted[k] = sw.wetted[s] = 1;
     sw.coulomb_normal[s] =
@@ -396,6 +420,9 @@ void Simulation<Dim>::extrapolate_wall_state() {
     sw.inverse_density[s] = 1.0 / w.density[k];
     sw.stress[s] = w.stress[k].template topLeftCorner<Dim, Dim>();
   }
+  wetted_wall_particles_.clear();
+  for (const std::uint32_t s : wn.wetted)
+    if (sw.wetted[s]) wetted_wall_particles_.push_back(active_wall_index_[wall_order[s]]);
 }
 
 template <int Dim>
@@ -406,10 +433,10 @@ void Simulation<Dim>::extrapolate_wall_velocity() {
   const std::size_t m = wall_order.size();
   auto& sw = sorted_wall_;
   const auto& wn = wall_neighbours_;
-  const std::ptrdiff_t walls = static_cast<std::ptrdiff_t>(m);
-#pragma omp parallel for schedule(dynamic, 256)
+  const std::ptrdiff_t walls = static_cast<std::ptrdiff_t>(wn.wetted.size());
+#pragma omp parallel for schedule(dynamic, 64)
   for (std::ptrdiff_t ws = 0; ws < walls; ++ws) {
-    const std::size_t s = static_cast<std::size_t>(ws);
+    const std::size_t s = wn.wetted[ws];
     if (!sw.wetted[s]) continue;
     const std::uint32_t k = active_wall_index_[wall_order[s]];
     Vec<Dim> sum_velocity = Vec<Dim>::Zero();
@@ -679,10 +706,8 @@ void Simulation<Dim>::drift(double dt) {
     p.density[i] += dt * p.density_rate[i];
   }
   auto& w = scene_.wall_particles;
-  for (std::size_t k = 0; k < w.size(); ++k) {
-    const Wall<Dim>& wall = scene_.walls[w.wall[k]];
-    if (wall.active && wall.velocity != Vec<Dim>::Zero()) w.position[k] += dt * wall.velocity;
-  }
+  for (const std::uint32_t k : moving_wall_particles())
+    w.position[k] += dt * scene_.walls[w.wall[k]].velocity;
 }
 
 template <int Dim>

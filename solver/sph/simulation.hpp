@@ -65,8 +65,8 @@ class Simulation {
   const EnergyState& last_energy() const { return last_energy_; }
 
   LoopState loop_state() const;
-  // Puts back a checkpointed loop state; the scene's state is restored through mutable_scene().
-  // The next step rebuilds its neighbour structures.
+  // Puts back a checkpointed loop state, after the scene's state is restored through
+  // mutable_scene(). The next step rebuilds its neighbour structures.
   void restore_loop_state(const LoopState& state);
   // The next step searches the walls' pairs from the positions alone, as the first step after a
   // restore does: taken at each checkpoint, so that an uninterrupted run and one resumed from the
@@ -92,7 +92,10 @@ class Simulation {
   void build_neighbour_lists();
   // Per wall: whether it takes part in the search (a moving wall far from all material does
   // not).
-  std::vector<std::uint8_t> walls_in_reach(double search_radius) const;
+  std::vector<std::uint8_t> walls_in_reach(double search_radius);
+  // The wall particles of the active walls that move (the lifting gate), found again when which
+  // walls move changes: the drift and the gate's reach test visit only these.
+  const std::vector<std::uint32_t>& moving_wall_particles();
   // Whether some particle has moved half the Verlet skin since the last search.
   bool candidates_expired(double skin) const;
   void find_material_candidates(double search_radius);
@@ -127,6 +130,8 @@ class Simulation {
   std::vector<Vec<Dim>> searched_position_;         // positions at the last search, original order
   bool candidates_valid_ = false;
   std::vector<std::uint8_t> wall_in_reach_;  // per wall, as walls_in_reach found it last step
+  std::vector<std::uint8_t> moving_walls_;   // per wall, as moving_wall_particles found it
+  std::vector<std::uint32_t> moving_wall_particles_;
   bool search_restored_ = false;  // the next step rebuilds the candidates of searched_position_
   std::uint64_t neighbour_searches_ = 0;
   // Material state copied into the cell list's order each step, so that the neighbours a scan
@@ -175,8 +180,11 @@ class Simulation {
     std::vector<std::uint32_t> material;  // sorted material index
     std::vector<double> value;            // W(r)
     std::vector<std::uint32_t> fill;      // scratch
+    std::vector<std::uint32_t> wetted;    // the wall particles s with a pair, ascending
   };
   WallNeighbours wall_neighbours_;
+  // The wall particles (scene index) whose wetted flag the last extrapolation set.
+  std::vector<std::uint32_t> wetted_wall_particles_;
   // Per-step scratch.
   std::vector<material::Mat3> strain_increment_;
   std::vector<material::Mat3> material_frame_stress_;

@@ -21,6 +21,12 @@ void Simulation<Dim>::restore_loop_state(const LoopState& state) {
   initial_potential_ = state.initial_potential;
   last_energy_ = state.last_energy;
   timings_ = state.timings;
+  // The wall particles' wetted flags came back with the scene: the next extrapolation clears
+  // those it no longer wets from this list.
+  const auto& wetted = scene_.wall_particles.wetted;
+  wetted_wall_particles_.clear();
+  for (std::size_t k = 0; k < wetted.size(); ++k)
+    if (wetted[k]) wetted_wall_particles_.push_back(static_cast<std::uint32_t>(k));
   rebuild_neighbour_lists_next_step();
 }
 

@@ -6,9 +6,11 @@
 #include <omp.h>
 
 #include <string>
+#include <vector>
 
 #include "solver/material/linear_elastic.hpp"
 #include "solver/sph/instability.hpp"
+#include "solver/sph/kernel.hpp"
 #include "tests/support/free_block.hpp"
 
 namespace mesosph::sph {
@@ -93,6 +95,70 @@ TEST(Simulation, VerletSkinFindsEveryPairOfTheSupport) {
               worst, static_cast<unsigned long long>(searches_skin));
   EXPECT_GT(moved, 0.2 * 1.3 * 0.01);  // beyond the skin: the candidates had to be renewed
   EXPECT_LT(worst, 1e-12);
+}
+
+TEST(Simulation, WallParticlesAreWettedExactlyWhileMaterialIsInTheirSupportAndOnlyMovingWallsMove) {
+  // A block sliding along a floor ten times its length, beside a wall that moves: at every step
+  // the dummies flagged wetted are those with a material particle within 2h of them (a scan of
+  // all pairs), though the extrapolation visits only the dummies with pairs, and those the block
+  // has left behind are dry again; the moving wall's dummies advance by its velocity and the
+  // floor's stay.
+  Scene<2> scene = free_block<2>(17, 8);
+  for (std::size_t i = 0; i < scene.particles.size(); ++i) {
+    scene.particles.position[i].y() += 0.005;
+    scene.particles.velocity[i] = Vec<2>(3.0, 0.0);  // it slides, unstressed, on free slip
+    scene.particles.stress[i].setZero();
+  }
+  Wall<2> floor, gate;
+  floor.name = "floor";
+  floor.normal = Vec<2>(0.0, 1.0);
+  gate.name = "gate";
+  gate.normal = Vec<2>(-1.0, 0.0);
+  gate.origin = Vec<2>(1.0, 0.0);
+  gate.velocity = Vec<2>(0.0, 1.0);
+  scene.walls = {floor, gate};
+  auto& w = scene.wall_particles;
+  w.volume = 1e-4;
+  for (int b = 0; b < 3; ++b)
+    for (int a = -10; a < 100; ++a) {
+      w.position.push_back(Vec<2>(a * 0.01, -(b + 0.5) * 0.01));
+      w.wall.push_back(0);
+    }
+  for (int b = 0; b < 3; ++b)
+    for (int a = 0; a < 10; ++a) {
+      w.position.push_back(Vec<2>(1.0 + (b + 0.5) * 0.01, a * 0.01));
+      w.wall.push_back(1);
+    }
+  const double support = CubicSplineKernel<2>(scene.sph.smoothing_length()).support_radius();
+  Simulation<2> sim(scene);
+  const auto& dummies = sim.scene().wall_particles;
+  std::vector<std::uint8_t> last(dummies.size(), 0);
+  int smallest = 1 << 30, dried = 0;
+  for (int step = 0; step < 400; ++step) {
+    const auto& x = sim.scene().particles.position;
+    std::vector<std::uint8_t> expected(dummies.size(), 0);
+    for (std::size_t k = 0; k < dummies.size(); ++k)
+      for (const Vec<2>& xi : x)
+        if ((xi - dummies.position[k]).norm() < support) expected[k] = 1;
+    const std::vector<Vec<2>> before = dummies.position;
+    const double dt = sim.step();
+    int wetted = 0;
+    for (std::size_t k = 0; k < dummies.size(); ++k) {
+      ASSERT_EQ(dummies.wetted[k], expected[k]) << "dummy " << k << " at step " << step;
+      wetted += dummies.wetted[k];
+      dried += last[k] && !dummies.wetted[k];
+      const Vec<2> moved =
+          dummies.wall[k] == 1 ? Vec<2>(before[k] + dt * gate.velocity) : before[k];
+      ASSERT_EQ(dummies.position[k], moved) << "dummy " << k << " at step " << step;
+    }
+    last = dummies.wetted;
+    smallest = std::min(smallest, wetted);
+  }
+  const double slid = sim.scene().particles.position[0].x() - scene.particles.position[0].x();
+  std::printf("the block slid %.3g m; %d times a dummy went dry\n", slid, dried);
+  EXPECT_GT(slid, 0.1);     // more than its length
+  EXPECT_GE(smallest, 15);  // its first layer wets two layers of the floor all along
+  EXPECT_GE(dried, 15);     // and the dummies it left behind went dry
 }
 
 // Linear elasticity whose particles all say their tangent carries no wave (an RVE with every
