@@ -430,7 +430,6 @@ void Simulation<Dim>::extrapolate_wall_velocity() {
   // The kicked velocities, extrapolated with the kernel values of the wall's pairs.
   auto& w = scene_.wall_particles;
   const auto wall_order = wall_cells_.order();
-  const std::size_t m = wall_order.size();
   auto& sw = sorted_wall_;
   const auto& wn = wall_neighbours_;
   const std::ptrdiff_t walls = static_cast<std::ptrdiff_t>(wn.wetted.size());
