@@ -201,10 +201,8 @@ std::vector<std::uint8_t> Simulation<Dim>::walls_in_reach(double search_radius) 
   // the search. Static walls always take part.
   const auto& walls = scene_.walls;
   std::vector<std::uint8_t> reach(walls.size(), 1);
-  bool any_moving = false;
-  for (const auto& wall : walls)
-    any_moving = any_moving || (wall.active && wall.velocity.squaredNorm() > 0.0);
-  if (!any_moving) return reach;
+  const std::vector<std::uint32_t>& moving = moving_wall_particles();
+  if (std::find(moving_walls_.begin(), moving_walls_.end(), 1) == moving_walls_.end()) return reach;
   const auto box = [](std::size_t count, auto&& position, auto&& include) {
     Vec<Dim> lo = Vec<Dim>::Constant(std::numeric_limits<double>::max());
     Vec<Dim> hi = Vec<Dim>::Constant(std::numeric_limits<double>::lowest());
@@ -219,9 +217,8 @@ std::vector<std::uint8_t> Simulation<Dim>::walls_in_reach(double search_radius) 
   const auto [material_lo, material_hi] = box(
       x.size(), [&](std::size_t k) { return x[k]; }, [](std::size_t) { return true; });
   const auto& w = scene_.wall_particles;
-  const std::vector<std::uint32_t>& moving = moving_wall_particles();
   for (std::size_t i = 0; i < walls.size(); ++i) {
-    if (!walls[i].active || walls[i].velocity.squaredNorm() == 0.0) continue;
+    if (!moving_walls_[i]) continue;
     const auto [lo, hi] = box(
         moving.size(), [&](std::size_t q) { return w.position[moving[q]]; },
         [&](std::size_t q) { return w.wall[moving[q]] == static_cast<std::int32_t>(i); });
