@@ -17,7 +17,16 @@ class CellList {
  public:
   // Bins `points`; cells have edge `cell_size`, and queries scan `reach` cells on each side of
   // the point's cell (cell_size * reach >= the search radius of later queries).
-  void build(std::span<const Vec<Dim>> points, double cell_size, int reach = 1);
+  // `movable` (indices into points) names the points that move() may later move.
+  void build(std::span<const Vec<Dim>> points, double cell_size, int reach = 1,
+             std::span<const std::uint32_t> movable = {});
+
+  // Takes the movable points' new positions into the sorted copy, the other points being where
+  // the build saw them, if a new build would give the same grid and put every point in the
+  // cell it is in now: the order is then the one a new build gives. Returns false, and changes
+  // nothing, when it would not (a movable point crossed into another cell, or moved the box of
+  // all points); the caller then builds.
+  bool move(std::span<const Vec<Dim>> points);
 
   // Calls visit(j, x_j) for every binned point j within `radius` (<= cell_size * reach) of x, j in
   // the original numbering. Points at distance exactly 0 are included (the caller skips itself).
@@ -72,6 +81,14 @@ class CellList {
   std::size_t cell_count() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
 
  private:
+  // The grid a build makes for points whose finite ones span [lo, hi].
+  struct Grid {
+    Vec<Dim> origin;
+    std::array<int, Dim> counts;
+  };
+  Grid grid_for(Vec<Dim> lo, Vec<Dim> hi) const;
+  std::uint32_t cell_of(const Vec<Dim>& x) const;
+
   int coordinate(double x, int d) const {
     // Points outside the binned box map to the border cells (never out of range).
     const double s = (x - origin_[d]) * inv_cell_size_;
@@ -87,6 +104,11 @@ class CellList {
   std::vector<std::uint32_t> sorted_index_;  // original index of the k-th sorted point
   std::vector<Vec<Dim>> sorted_position_;    // positions in sorted order
   std::vector<std::uint32_t> cell_of_;       // scratch: cell of each point
+  // For move(): the box of the points that stay, and each movable point's index, place in the
+  // sorted order and cell.
+  Vec<Dim> fixed_lo_ = Vec<Dim>::Zero(), fixed_hi_ = Vec<Dim>::Zero();
+  std::vector<std::uint32_t> movable_, movable_place_, movable_cell_;
+  std::vector<std::uint32_t> slot_;  // scratch: each point's place in movable_, or none
 };
 
 }  // namespace mesosph::sph

@@ -127,8 +127,8 @@ void Simulation<Dim>::build_neighbour_lists() {
   const double radius = kernel_.support_radius();
   const double skin = scene_.sph.neighbour_skin * kernel_.smoothing_length();
   const double search = radius + skin;
-  // A moving wall (the gate) changes its dummies' positions and cells at every step, as long as
-  // some material particle is within reach of them.
+  // A moving wall (the gate) changes its dummies' positions at every step, as long as some
+  // material particle is within reach of them.
   const std::vector<std::uint8_t> reach = walls_in_reach(search);
   bool moving = false, reach_changed = reach.size() != wall_in_reach_.size();
   for (std::size_t i = 0; i < scene_.walls.size(); ++i) {
@@ -159,21 +159,41 @@ void Simulation<Dim>::build_neighbour_lists() {
     material_cells_.refresh(p.position);
   }
   search_restored_ = false;
+  bool walls_rebuilt = false;
   if (search_walls) {
     const auto& w = scene_.wall_particles;
-    active_wall_positions_.clear();
-    active_wall_index_.clear();
-    for (std::size_t k = 0; k < w.size(); ++k) {
-      if (!scene_.walls[w.wall[k]].active || !wall_in_reach_[w.wall[k]]) continue;
-      active_wall_positions_.push_back(w.position[k]);
-      active_wall_index_.push_back(static_cast<std::uint32_t>(k));
+    // A moving wall's dummies shift by v dt a step and change cells once in many steps: while
+    // none does and the walls in the search stay the same, their new positions go into the cells
+    // as they are (in the order a new build would give them).
+    bool moved = false;
+    if (!walls_changed_ && !reach_changed && searched_moving_walls_ == moving_walls_) {
+      for (const std::uint32_t q : active_moving_)
+        active_wall_positions_[q] = w.position[active_wall_index_[q]];
+      moved = wall_cells_.move(active_wall_positions_);
     }
-    wall_cells_.build(active_wall_positions_, search);
-    walls_changed_ = false;
+    if (!moved) {
+      active_wall_positions_.clear();
+      active_wall_index_.clear();
+      active_moving_.clear();
+      for (std::size_t k = 0; k < w.size(); ++k) {
+        if (!scene_.walls[w.wall[k]].active || !wall_in_reach_[w.wall[k]]) continue;
+        if (moving_walls_[w.wall[k]])
+          active_moving_.push_back(static_cast<std::uint32_t>(active_wall_positions_.size()));
+        active_wall_positions_.push_back(w.position[k]);
+        active_wall_index_.push_back(static_cast<std::uint32_t>(k));
+      }
+      wall_cells_.build(active_wall_positions_, search, 1, active_moving_);
+      searched_moving_walls_ = moving_walls_;
+      walls_changed_ = false;
+      walls_rebuilt = true;
+      ++wall_cell_builds_;
+    }
   }
-  // From the positions of now: these stay candidates until the material's next search, as no
-  // particle moves more than half the skin from where that search saw it.
-  if (search_walls || search_material) find_wall_candidates(search);
+  // The wall candidates, found from the material's positions at its last search, hold while
+  // the material has moved less than half the skin since that search and the moving walls less
+  // than half the skin since these were found.
+  if (search_material || walls_rebuilt || moving_wall_candidates_expired(skin))
+    find_wall_candidates(search);
   find_wall_neighbours();
 }
 
@@ -257,12 +277,31 @@ void Simulation<Dim>::find_material_candidates(double search_radius) {
 }
 
 template <int Dim>
+bool Simulation<Dim>::moving_wall_candidates_expired(double skin) const {
+  double largest = 0.0;
+  for (std::size_t q = 0; q < active_moving_.size(); ++q)
+    largest = std::max(
+        largest,
+        (active_wall_positions_[active_moving_[q]] - wall_candidate_position_[q]).squaredNorm());
+  return 4.0 * largest >= skin * skin;
+}
+
+template <int Dim>
 void Simulation<Dim>::find_wall_candidates(double search_radius) {
-  const auto positions = material_cells_.sorted_positions();
-  fill_by_particle(wall_candidates_, positions.size(), [&](std::size_t k, auto& pairs) {
+  // From where the material's search saw each particle: a pair missed here is then farther
+  // than the support for as long as the material's candidates hold and the moving walls have
+  // moved less than half the skin. A scan lists a particle's candidates in ascending wall
+  // order whatever the point it starts from, so the pairs kept from them do not depend on when
+  // the candidates were found.
+  const auto order = material_cells_.order();
+  fill_by_particle(wall_candidates_, order.size(), [&](std::size_t k, auto& pairs) {
     wall_cells_.for_each_sorted_within(
-        positions[k], search_radius, [&](std::uint32_t s, const Vec<Dim>&) { pairs.add(s, 0.0); });
+        searched_position_[order[k]], search_radius,
+        [&](std::uint32_t s, const Vec<Dim>&) { pairs.add(s, 0.0); });
   });
+  wall_candidate_position_.resize(active_moving_.size());
+  for (std::size_t q = 0; q < active_moving_.size(); ++q)
+    wall_candidate_position_[q] = active_wall_positions_[active_moving_[q]];
 }
 
 template <int Dim>

@@ -75,6 +75,8 @@ class Simulation {
   void rebuild_neighbour_lists_next_step() { walls_changed_ = true; }
   // Neighbour searches so far (sph.neighbour_skin lets one serve many steps).
   std::uint64_t neighbour_searches() const { return neighbour_searches_; }
+  // Builds of the walls' cells so far: a moving wall's dummies usually move within their cells.
+  std::uint64_t wall_cell_builds() const { return wall_cell_builds_; }
   // The material's positions at its last neighbour search (empty before the first): the
   // candidates follow from them, so a checkpoint keeps them, and a restore takes them back for
   // the next step to rebuild the same candidates.
@@ -100,6 +102,9 @@ class Simulation {
   bool candidates_expired(double skin) const;
   void find_material_candidates(double search_radius);
   void find_wall_candidates(double search_radius);
+  // Whether a moving wall's dummy has moved half the Verlet skin since the wall candidates
+  // were found.
+  bool moving_wall_candidates_expired(double skin) const;
   void find_wall_neighbours();
   void gather_material_state();
   void extrapolate_wall_state();
@@ -121,6 +126,12 @@ class Simulation {
   CellList<Dim> wall_cells_;
   std::vector<Vec<Dim>> active_wall_positions_;
   std::vector<std::uint32_t> active_wall_index_;
+  // The moving walls' dummies among them (indices into the two lists above), the moving walls
+  // when the cells were built, and those dummies' positions when the candidates were found.
+  std::vector<std::uint32_t> active_moving_;
+  std::vector<std::uint8_t> searched_moving_walls_;
+  std::vector<Vec<Dim>> wall_candidate_position_;
+  std::uint64_t wall_cell_builds_ = 0;
   bool walls_changed_ = true;
   // Verlet candidates (sph.neighbour_skin): every pair within 2h + skin at the last search, by
   // material particle in the cell list's order, in the order a scan of its cells visits them;

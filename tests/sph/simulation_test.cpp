@@ -161,6 +161,70 @@ TEST(Simulation, WallParticlesAreWettedExactlyWhileMaterialIsInTheirSupportAndOn
   EXPECT_GE(dried, 15);     // and the dummies it left behind went dry
 }
 
+TEST(Simulation, AMovingWallKeepsItsCellsAndCandidatesWhileItsDummiesStayInThemWithTheSameBits) {
+  // A gate rising at 1 m/s beside a block in random motion, with a Verlet skin: its dummies move
+  // within their cells for most steps, and the wall's candidates serve until the gate has risen
+  // half the skin. Against a twin whose wall cells and candidates are found again at every step,
+  // every particle field is the same to the bit, and the wetted flags are those of a scan of
+  // all pairs (the dummies rising from below the floor into the block's support included).
+  Scene<3> scene = free_block<3>(23, 8, 4);
+  scene.sph.neighbour_skin = 0.3;
+  Wall<3> floor, gate;
+  floor.name = "floor";
+  floor.normal = Vec<3>(0.0, 1.0, 0.0);
+  gate.name = "gate";
+  gate.normal = Vec<3>(-1.0, 0.0, 0.0);
+  gate.origin = Vec<3>(0.08, 0.0, 0.0);
+  gate.velocity = Vec<3>(0.0, 1.0, 0.0);
+  scene.walls = {floor, gate};
+  auto& w = scene.wall_particles;
+  w.volume = 1e-6;
+  for (int c = -3; c < 7; ++c)
+    for (int b = 0; b < 3; ++b)
+      for (int a = -5; a < 15; ++a) {
+        w.position.push_back(Vec<3>(a * 0.01, -0.03 - (b + 0.5) * 0.01, c * 0.01));
+        w.wall.push_back(0);
+      }
+  for (int c = -3; c < 7; ++c)
+    for (int b = 0; b < 3; ++b)
+      for (int a = -5; a < 15; ++a) {  // above the floor's lowest row, as a scene's gate is
+        w.position.push_back(Vec<3>(0.085 + (b + 0.5) * 0.01, a * 0.01 + 0.003, c * 0.01));
+        w.wall.push_back(1);
+      }
+  const double support = CubicSplineKernel<3>(scene.sph.smoothing_length()).support_radius();
+  Simulation<3> sim(scene), twin(scene);
+  const int steps = 300;
+  int gate_wetted_late = 0;
+  for (int step = 0; step < steps; ++step) {
+    const auto& dummies = sim.scene().wall_particles;
+    std::vector<std::uint8_t> expected(dummies.size(), 0);
+    for (std::size_t k = 0; k < dummies.size(); ++k)
+      for (const Vec<3>& xi : sim.scene().particles.position)
+        if ((xi - dummies.position[k]).norm() < support) expected[k] = 1;
+    twin.rebuild_neighbour_lists_next_step();
+    sim.step();
+    twin.step();
+    const auto& p = sim.scene().particles;
+    const auto& q = twin.scene().particles;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      ASSERT_EQ(p.position[i], q.position[i]) << "particle " << i << " at step " << step;
+      ASSERT_EQ(p.velocity[i], q.velocity[i]) << "particle " << i << " at step " << step;
+      ASSERT_EQ(p.density[i], q.density[i]) << "particle " << i << " at step " << step;
+      ASSERT_EQ(p.stress[i], q.stress[i]) << "particle " << i << " at step " << step;
+    }
+    for (std::size_t k = 0; k < dummies.size(); ++k) {
+      ASSERT_EQ(dummies.wetted[k], expected[k]) << "dummy " << k << " at step " << step;
+      gate_wetted_late += step > steps / 2 && dummies.wall[k] == 1 && dummies.wetted[k];
+    }
+  }
+  std::printf("wall cells built %llu times in %d steps (twin: %llu)\n",
+              static_cast<unsigned long long>(sim.wall_cell_builds()), steps,
+              static_cast<unsigned long long>(twin.wall_cell_builds()));
+  EXPECT_EQ(twin.wall_cell_builds(), static_cast<std::uint64_t>(steps));
+  EXPECT_LT(sim.wall_cell_builds(), static_cast<std::uint64_t>(steps / 5));
+  EXPECT_GT(gate_wetted_late, 0);  // the gate is in reach of the block all along
+}
+
 // Linear elasticity whose particles all say their tangent carries no wave (an RVE with every
 // contact open): the time step then follows the viscosity's share of the signal speed.
 class NoTangent final : public material::Material {
