@@ -183,6 +183,10 @@ void Simulation<Dim>::build_neighbour_lists() {
         active_wall_index_.push_back(static_cast<std::uint32_t>(k));
       }
       wall_cells_.build(active_wall_positions_, search, 1, active_moving_);
+      const auto order = wall_cells_.order();
+      sorted_wall_index_.resize(order.size());
+      for (std::size_t s = 0; s < order.size(); ++s)
+        sorted_wall_index_[s] = active_wall_index_[order[s]];
       searched_moving_walls_ = moving_walls_;
       walls_changed_ = false;
       walls_rebuilt = true;
@@ -408,7 +412,7 @@ void Simulation<Dim>::extrapolate_wall_state() {
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::ptrdiff_t ws = 0; ws < walls; ++ws) {
     const std::size_t s = wn.wetted[ws];
-    const std::uint32_t k = active_wall_index_[wall_order[s]];
+    const std::uint32_t k = sorted_wall_index_[s];
     const Vec<Dim> xw = wall_positions[s];
     double sum_w = 0.0;
     Mat3 sum_stress = Mat3::Zero();
@@ -458,14 +462,13 @@ void Simulation<Dim>::extrapolate_wall_state() {
   }
   wetted_wall_particles_.clear();
   for (const std::uint32_t s : wn.wetted)
-    if (sw.wetted[s]) wetted_wall_particles_.push_back(active_wall_index_[wall_order[s]]);
+    if (sw.wetted[s]) wetted_wall_particles_.push_back(sorted_wall_index_[s]);
 }
 
 template <int Dim>
 void Simulation<Dim>::extrapolate_wall_velocity() {
   // The kicked velocities, extrapolated with the kernel values of the wall's pairs.
   auto& w = scene_.wall_particles;
-  const auto wall_order = wall_cells_.order();
   auto& sw = sorted_wall_;
   const auto& wn = wall_neighbours_;
   const std::ptrdiff_t walls = static_cast<std::ptrdiff_t>(wn.wetted.size());
@@ -473,7 +476,7 @@ void Simulation<Dim>::extrapolate_wall_velocity() {
   for (std::ptrdiff_t ws = 0; ws < walls; ++ws) {
     const std::size_t s = wn.wetted[ws];
     if (!sw.wetted[s]) continue;
-    const std::uint32_t k = active_wall_index_[wall_order[s]];
+    const std::uint32_t k = sorted_wall_index_[s];
     Vec<Dim> sum_velocity = Vec<Dim>::Zero();
     for (std::uint32_t q = wn.begin[s]; q < wn.begin[s + 1]; ++q)
       sum_velocity += wn.value[q] * sorted_.velocity[wn.material[q]];
