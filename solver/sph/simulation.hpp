@@ -126,8 +126,8 @@ class Simulation {
   CellList<Dim> wall_cells_;
   std::vector<Vec<Dim>> active_wall_positions_;
   std::vector<std::uint32_t> active_wall_index_;
-  // The scene index of the s-th wall particle in the cells' order: one look-up where the
-  // extrapolations had two, each a cache miss on a large wall.
+  // The scene index of the s-th wall particle in the cells' order, built with the cells: the
+  // extrapolations read it in one look-up.
   std::vector<std::uint32_t> sorted_wall_index_;
   // The moving walls' dummies among them (indices into the two lists above), the moving walls
   // when the cells were built, and those dummies' positions when the candidates were found.
