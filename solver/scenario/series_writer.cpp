@@ -7,8 +7,11 @@
 namespace mesosph::scenario {
 
 template <int Dim>
-SeriesWriter<Dim>::SeriesWriter(std::filesystem::path file, CaseKind kind)
-    : file_(std::move(file)), kind_(kind) {
+SeriesWriter<Dim>::SeriesWriter(std::filesystem::path file, CaseKind kind, double publish_every_s)
+    : file_(std::move(file)),
+      kind_(kind),
+      publish_every_s_(publish_every_s),
+      last_publish_(std::chrono::steady_clock::now()) {
   text_ =
       "t,t_norm,front_x,height,L_norm,H_norm,kinetic_energy,active_fraction,step,dt,closest_pair,"
       "bulk_front_x,L_bulk_norm";
@@ -34,11 +37,14 @@ void SeriesWriter<Dim>::on_output(const sph::Simulation<Dim>&, const ColumnMetri
     text_ += row;
   }
   text_ += "\n";
+  const std::chrono::duration<double> since = std::chrono::steady_clock::now() - last_publish_;
+  if (since.count() >= publish_every_s_) finish();
 }
 
 template <int Dim>
 void SeriesWriter<Dim>::finish() {
   write_file_atomically(file_, text_);
+  last_publish_ = std::chrono::steady_clock::now();
 }
 
 template <int Dim>

@@ -1,5 +1,6 @@
 #pragma once
 // series.csv: one row per output time, snake_case header (units in the README).
+#include <chrono>
 #include <filesystem>
 #include <string>
 
@@ -10,7 +11,11 @@ namespace mesosph::scenario {
 template <int Dim>
 class SeriesWriter final : public RunObserver<Dim> {
  public:
-  SeriesWriter(std::filesystem::path file, CaseKind kind);
+  // The rows are published (the file rewritten whole, atomically) at an output once
+  // `publish_every_s` of wall time have passed since the last publication, at each checkpoint
+  // and at the end: a long run's series.csv can be read while it goes, at a cost that does not
+  // grow with the number of outputs per second.
+  SeriesWriter(std::filesystem::path file, CaseKind kind, double publish_every_s = 10.0);
   void on_output(const sph::Simulation<Dim>& sim, const ColumnMetrics& m) override;
   // Publishes the rows written so far under the final name.
   void finish();
@@ -24,6 +29,8 @@ class SeriesWriter final : public RunObserver<Dim> {
  private:
   std::filesystem::path file_;
   CaseKind kind_;
+  double publish_every_s_;
+  std::chrono::steady_clock::time_point last_publish_;
   std::string text_;
 };
 
