@@ -54,8 +54,11 @@ MesoProbeRecorder<Dim>::MesoProbeRecorder(const CaseConfig& config, const sph::S
 
 template <int Dim>
 void MesoProbeRecorder<Dim>::on_step(const sph::Simulation<Dim>& sim) {
-  // Each probe time is taken at the first step that reaches it.
+  // Each probe time is taken at the first step that reaches it, and published at once: a long
+  // run's profiles can be plotted (`mesosph meso DIR`) before it ends.
+  const std::size_t before = recorded_;
   while (recorded_ < times_.size() && sim.time() >= times_[recorded_] - 1e-12) record(sim);
+  if (recorded_ > before) finish();
 }
 
 template <int Dim>

@@ -24,7 +24,8 @@ class MesoProbeRecorder final : public RunObserver<Dim> {
                     std::filesystem::path directory);
   void on_output(const sph::Simulation<Dim>&, const ColumnMetrics&) override {}
   void on_step(const sph::Simulation<Dim>& sim) override;
-  // Writes meso/ with what was recorded (atomically, file by file).
+  // Writes meso/ with what was recorded (atomically, file by file): at each probe time, at each
+  // checkpoint and at the end.
   void finish() const;
   // The probed particles, the times recorded and their rows are the state.
   std::string state_key() const override { return "meso_probes"; }

@@ -99,5 +99,28 @@ TEST(MesoProbes, IsotropicStateGivesAFlatEq37ProfileCarryingThePressure) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(MesoProbes, EachProbeTimeIsOnDiskOnceItIsRecorded) {
+  std::string text = kColumn;
+  text.replace(text.find("times = [0.0]"), 13, "times = [0.0, 1.0]");
+  const CaseConfig config = parse_case(text, "probe.toml");
+  BuiltScene<2> built = build_scene<2>(config);
+  sph::Simulation<2> sim(std::move(built.scene));
+  const auto dir = std::filesystem::temp_directory_path() / "mesosph_meso_probe_publish_test";
+  std::filesystem::remove_all(dir);
+  MesoProbeRecorder<2> recorder(config, sim, dir);
+  recorder.on_step(sim);  // t = 0: the first of the two times, no finish()
+  ASSERT_EQ(recorder.recorded_times(), 1u);
+  for (const char* label : {"A", "B"}) {
+    std::string header;
+    const auto rows = read_rows(dir / (std::string(label) + ".csv"), header);
+    EXPECT_EQ(header,
+              "t,phi_deg,sigma_n_pa,sigma_t_pa,mean_sigma_n_pa,mean_sigma_t_pa,active_fraction");
+    ASSERT_GE(rows.size(), 4u) << label;
+    for (const auto& r : rows) EXPECT_EQ(r[0], 0.0) << label;
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir / "probes.csv"));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace mesosph::scenario
