@@ -7,24 +7,18 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "solver/scenario/case_run.hpp"
+#include "tests/support/mesosph_binary.hpp"
 
 namespace mesosph::scenario {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_file(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using mesosph::testing::read_text;
 
 // After each output (observers run in order, so after the series' own row), what the file on
 // disk holds: its line count, or -1 while there is no file.
@@ -32,7 +26,7 @@ class FileWatcher final : public RunObserver<2> {
  public:
   explicit FileWatcher(fs::path file) : file_(std::move(file)) {}
   void on_output(const sph::Simulation<2>&, const ColumnMetrics&) override {
-    lines.push_back(fs::exists(file_) ? static_cast<int>(std::ranges::count(read_file(file_), '\n'))
+    lines.push_back(fs::exists(file_) ? static_cast<int>(std::ranges::count(read_text(file_), '\n'))
                                       : -1);
   }
   std::vector<int> lines;
@@ -62,7 +56,7 @@ Watched run_watched(const fs::path& dir, double publish_every_s) {
   run_case<2>(config, sim, built, {&series, &watcher});
   Watched w{watcher.lines, series.text(), {}};
   series.finish();
-  w.published = read_file(dir / "series.csv");
+  w.published = read_text(dir / "series.csv");
   fs::remove_all(dir);
   return w;
 }
