@@ -2,6 +2,7 @@
 
 #include <vtkPolyData.h>
 
+#include "viz/initial_column.hpp"
 #include "viz/meso_record.hpp"
 #include "viz/particle_series.hpp"
 #include "viz/polar_plot.hpp"
@@ -27,8 +28,12 @@ PolarFigure figure_of(const MesoRecord& record, MesoStress stress, const std::st
 MesoPlotSummary write_meso_plots(const std::filesystem::path& dir, int width, int height) {
   // Everything is read first, so that bad input leaves no picture behind.
   const MesoRecord record = read_meso_record(dir);
-  const std::vector<SeriesFrame> frames = read_pvd_file(dir / "particles.pvd");
-  const auto column = read_vtp_frame(frames.front().file, {});
+  // The map shows the first particle frame; a run without particle files
+  // (output.particles = false) gets its starting lattice from scene.json instead.
+  const std::filesystem::path pvd = dir / "particles.pvd";
+  const vtkSmartPointer<vtkPolyData> column =
+      std::filesystem::exists(pvd) ? read_vtp_frame(read_pvd_file(pvd).front().file, {})
+                                   : initial_column(record.scene);
 
   MesoPlotSummary summary;
   summary.probes = record.probes.size();

@@ -12,8 +12,9 @@ struct MesoPlotSummary {
   std::size_t probes = 0, times = 0;
 };
 
-// Reads DIR/scene.json, DIR/particles.pvd (its first frame), DIR/meso/probes.csv and each
-// particle's DIR/meso/<label>.csv before writing anything. Throws InputError naming the file (and
+// Reads DIR/scene.json, DIR/particles.pvd (its first frame; without the file, the map's column is
+// the starting lattice of scene.json), DIR/meso/probes.csv and each particle's
+// DIR/meso/<label>.csv before writing anything. Throws InputError naming the file (and
 // column) for missing or malformed input, std::runtime_error when a picture cannot be written.
 MesoPlotSummary write_meso_plots(const std::filesystem::path& dir, int width = 1500,
                                  int height = 1100);

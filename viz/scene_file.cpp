@@ -45,6 +45,13 @@ SceneDescription read_scene_file(const std::filesystem::path& file) {
   scene.dimension = static_cast<int>(dimension);
   scene.column_length_m = positive(root, "column_length_m", file);
   scene.column_height_m = positive(root, "column_height_m", file);
+  // Runs from before the key was written had their columns against the back wall.
+  if (root.has("column_offset_m")) {
+    scene.column_offset_m = root.at("column_offset_m").number();
+    if (!(scene.column_offset_m >= 0.0))
+      throw InputError(file, "'column_offset_m' must be zero or positive, got " +
+                                 std::to_string(scene.column_offset_m));
+  }
   scene.gravity_m_s2 = positive(root, "gravity_m_s2", file);
   scene.spacing_m = positive(root, "spacing_m", file);
   scene.domain_min = point(root.at("domain_min"));

@@ -25,6 +25,7 @@ struct SceneDescription {
   int dimension = 2;
   double column_length_m = 0.0;
   double column_height_m = 0.0;
+  double column_offset_m = 0.0;  // the column's back face, from the back wall's x = 0
   double gravity_m_s2 = 0.0;
   double spacing_m = 0.0;
   Vec3 domain_min{}, domain_max{};

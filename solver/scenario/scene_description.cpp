@@ -63,6 +63,7 @@ std::string scene_description_json(const CaseConfig& config, const BuiltScene<Di
       .add("dimension", Dim)
       .add("column_length_m", column.length)
       .add("column_height_m", column.height)
+      .add("column_offset_m", config.geometry.column_offset)
       .add("column_width_m", column.width)
       .add("gravity_m_s2", config.gravity)
       .add("spacing_m", config.sph.spacing)

@@ -4,6 +4,7 @@
 #include "viz/meso_plots.hpp"
 
 #include <gtest/gtest.h>
+#include <vtkPolyData.h>
 
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,7 @@
 
 #include "png_image.hpp"
 #include "synthetic_output.hpp"
+#include "viz/initial_column.hpp"
 #include "viz/input_error.hpp"
 #include "viz/meso_probes.hpp"
 #include "viz/particle_series.hpp"
@@ -74,6 +76,51 @@ TEST(MesoPlots, PanelsPerParticleCurvesPerTimeAndTheProbeMap) {
   const auto column = read_vtp_frame(read_pvd_file(run.dir / "particles.pvd").front().file, {});
   const auto probes = read_probes(run.dir / "meso");
   const FrameView view = probe_map_view(column, scene, probes, map.width, map.height);
+  for (const ProbeParticle& probe : probes) {
+    const auto p = view.to_pixel(probe.x, probe.y);
+    EXPECT_LE(colour_distance(map.at(static_cast<int>(p[0]), static_cast<int>(p[1])), {220, 0, 0}),
+              30)
+        << "cross of " << probe.label;
+  }
+  const auto between = view.to_pixel(5.5 * run.spacing, 8.5 * run.spacing);
+  EXPECT_LE(colour_distance(map.at(static_cast<int>(between[0]), static_cast<int>(between[1])),
+                            {175, 175, 175}),
+            12)
+      << "a grey particle";
+  fs::remove_all(run.dir);
+}
+
+// A run with output.particles = false has no particles.pvd: the map takes the starting lattice
+// from scene.json, the same points the first frame holds.
+TEST(MesoPlots, TheProbeMapOfARunWithoutParticleFilesShowsTheStartingLattice) {
+  testing::SyntheticRun run;
+  run.dir = testing::scratch_directory("meso_no_pvd");
+  write_synthetic_run(run);
+  write_synthetic_meso(run);
+  const SceneDescription scene = read_scene_file(run.dir / "scene.json");
+  const auto first_frame =
+      read_vtp_frame(read_pvd_file(run.dir / "particles.pvd").front().file, {});
+  const auto rebuilt = initial_column(scene);
+  ASSERT_EQ(rebuilt->GetNumberOfPoints(), first_frame->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < rebuilt->GetNumberOfPoints(); ++i) {
+    double a[3], b[3];
+    rebuilt->GetPoint(i, a);
+    first_frame->GetPoint(i, b);
+    EXPECT_NEAR(a[0], b[0], 1e-12) << "particle " << i;
+    EXPECT_NEAR(a[1], b[1], 1e-12) << "particle " << i;
+  }
+
+  for (const auto& entry : fs::directory_iterator(run.dir))
+    if (entry.path().extension() == ".pvd" || entry.path().extension() == ".vtp")
+      fs::remove(entry.path());
+  for (const auto& entry : fs::directory_iterator(run.dir))
+    if (entry.is_directory() && entry.path().filename() != "meso") fs::remove_all(entry.path());
+  ASSERT_FALSE(fs::exists(run.dir / "particles.pvd"));
+  const MesoPlotSummary s = write_meso_plots(run.dir, 600, 440);
+  ASSERT_EQ(s.files.size(), 3u);
+  const auto map = read_png(s.files[2]);
+  const auto probes = read_probes(run.dir / "meso");
+  const FrameView view = probe_map_view(rebuilt, scene, probes, map.width, map.height);
   for (const ProbeParticle& probe : probes) {
     const auto p = view.to_pixel(probe.x, probe.y);
     EXPECT_LE(colour_distance(map.at(static_cast<int>(p[0]), static_cast<int>(p[1])), {220, 0, 0}),

@@ -73,6 +73,7 @@ TEST(SceneFile, ReadsTheSyntheticSceneAndMovesTheGate) {
   EXPECT_EQ(scene.dimension, 2);
   EXPECT_DOUBLE_EQ(scene.spacing_m, 0.00625);
   EXPECT_DOUBLE_EQ(scene.column_height_m, 0.1);
+  EXPECT_DOUBLE_EQ(scene.column_offset_m, 0.0) << "without the key the column is at the back wall";
   ASSERT_EQ(scene.walls.size(), 4u);
   const SceneWall& gate = scene.walls[2];
   EXPECT_EQ(gate.name, "gate");
@@ -82,6 +83,28 @@ TEST(SceneFile, ReadsTheSyntheticSceneAndMovesTheGate) {
   EXPECT_DOUBLE_EQ(gate.at(-1.0)[1][1], 0.1) << "walls move only for t > 0";
   EXPECT_NEAR(scene.normalised_time(0.1), 0.1 / std::sqrt(0.1 / 9.81), 1e-12);
   fs::remove_all(run.dir);
+}
+
+TEST(SceneFile, TheColumnOffsetIsReadAndANegativeOneNamed) {
+  const fs::path dir = testing::scratch_directory("scene_offset");
+  const fs::path file = dir / "scene.json";
+  const auto scene_with_offset = [](const std::string& offset) {
+    return R"({"case": "c", "dimension": 2, "column_length_m": 0.1, "column_height_m": 0.1,
+    "column_offset_m": )" +
+           offset + R"(, "gravity_m_s2": 9.81, "spacing_m": 0.01,
+    "domain_min": [0, 0, 0], "domain_max": [1, 1, 0], "walls": []})";
+  };
+  std::ofstream(file) << scene_with_offset("0.02");
+  EXPECT_DOUBLE_EQ(read_scene_file(file).column_offset_m, 0.02);
+  std::ofstream(file) << scene_with_offset("-0.01");
+  try {
+    read_scene_file(file);
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("'column_offset_m'"), std::string::npos)
+        << error.what();
+  }
+  fs::remove_all(dir);
 }
 
 TEST(SceneFile, BadValuesNameTheKey) {
