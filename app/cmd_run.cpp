@@ -50,6 +50,7 @@ struct RunOptions {
   int keep_checkpoints = 0;       // 0: 3 (or the checkpoint's)
   bool frames = false;            // render DIR/frames after the run
   bool video = false;             // and DIR/collapse.mp4
+  double progress_every = 600.0;  // s of wall time between plain progress lines, off a terminal
 };
 
 constexpr int kDefaultKeptCheckpoints = 3;
@@ -182,8 +183,9 @@ std::string summary_json(const scenario::CaseConfig& c, const scenario::RunResul
 
 template <int Dim>
 int run(const scenario::CaseConfig& config, const std::filesystem::path& out, int threads,
-        Session session, const scenario::Checkpoint* resume, const StopOnSignal& stop) {
-  Console console;
+        Session session, const scenario::Checkpoint* resume, const StopOnSignal& stop,
+        double progress_every) {
+  Console console(progress_every);
   const double settle = config.settling.duration;
   auto fraction_at = [&](double time) { return (time + settle) / (config.end_time + settle); };
   char buf[512];
@@ -547,6 +549,11 @@ void register_run_command(CLI::App& app) {
   cmd->add_option("--keep-checkpoints", options->keep_checkpoints,
                   "Checkpoints kept, the newest (default 3)")
       ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--progress-every", options->progress_every,
+                  "Off a terminal (a log file), a progress line at every 10 % and at least every "
+                  "S seconds of wall time (default 600)")
+      ->type_name("S")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--resume", options->resume,
                   "Continue the run in DIR from its newest readable checkpoint (or from the "
                   "checkpoint file given), with the case stored in DIR/case.toml; the outputs "
@@ -603,8 +610,9 @@ void register_run_command(CLI::App& app) {
       int code;
       {
         const StopOnSignal stop;
-        code = config.dimension == 2 ? run<2>(config, out, threads, session, from, stop)
-                                     : run<3>(config, out, threads, session, from, stop);
+        code = config.dimension == 2
+                   ? run<2>(config, out, threads, session, from, stop, options->progress_every)
+                   : run<3>(config, out, threads, session, from, stop, options->progress_every);
       }
 #ifdef MESOSPH_HAVE_VIZ
       if ((options->frames || options->video) && code != kExitInterrupted)

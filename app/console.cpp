@@ -20,8 +20,11 @@ std::string format_duration(double seconds) {
   return buf;
 }
 
-Console::Console()
-    : tty_(isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()), last_draw_() {}
+Console::Console(double plain_interval_s)
+    : tty_(isatty(STDERR_FILENO) != 0),
+      plain_interval_s_(plain_interval_s),
+      start_(std::chrono::steady_clock::now()),
+      last_draw_(start_) {}
 
 void Console::line(const std::string& text) {
   if (bar_visible_) std::cerr << "\r\033[K";
@@ -38,8 +41,10 @@ void Console::progress(double fraction, const std::string& label) {
   const double eta = done > 1e-6 ? elapsed * (1.0 - fraction) / done : -1.0;
   if (!tty_) {
     const int decile = static_cast<int>(fraction * 10.0);
-    if (decile > last_decile_) {
-      last_decile_ = decile;
+    const double since_last = std::chrono::duration<double>(now - last_draw_).count();
+    if (decile > last_decile_ || since_last >= plain_interval_s_) {
+      last_decile_ = std::max(decile, last_decile_);
+      last_draw_ = now;
       char buf[256];
       std::snprintf(buf, sizeof buf, "progress %3.0f %%  %s  elapsed %s  eta %s", 100.0 * fraction,
                     label.c_str(), format_duration(elapsed).c_str(), format_duration(eta).c_str());

@@ -1,7 +1,8 @@
 #pragma once
 // What a run tells its user: log lines (also kept for log.txt) and, on a terminal, a progress bar
-// with simulated time, steps, speed and ETA. Off a terminal the bar becomes a plain line every 10
-// %.
+// with simulated time, steps, speed and ETA. Off a terminal (a log file, nohup) the bar becomes a
+// plain line at every 10 %, and at least once per `plain_interval_s` of wall time between them:
+// a long 3D run takes an hour or more per 10 %.
 #include <chrono>
 #include <string>
 
@@ -9,7 +10,7 @@ namespace mesosph::app {
 
 class Console {
  public:
-  Console();
+  explicit Console(double plain_interval_s = 600.0);
   // A line for the terminal and the log.
   void line(const std::string& text);
   // Redraws the bar; `fraction` in [0, 1], `label` says what is advancing.
@@ -24,9 +25,10 @@ class Console {
   bool tty_;
   bool bar_visible_ = false;
   int last_decile_ = -1;
+  double plain_interval_s_;
   double start_fraction_ = 0.0;
   std::chrono::steady_clock::time_point start_;
-  std::chrono::steady_clock::time_point last_draw_;
+  std::chrono::steady_clock::time_point last_draw_;  // the bar's, or the last plain line's
   std::string log_;
 };
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "tests/scenario/bad_case_files.hpp"
 #include "tests/support/mesosph_binary.hpp"
@@ -87,6 +88,46 @@ TEST(CommandLine, ParticleLeavingTheDomainExitsThreeAndSaysWhere) {
   EXPECT_EQ(series.find("nan"), std::string::npos);
   EXPECT_EQ(series.find("inf"), std::string::npos);
   std::filesystem::remove_all(out);
+}
+
+// The percentages of the plain progress lines a run writes off a terminal, in order.
+std::vector<double> plain_progress_percentages(const std::string& log) {
+  std::vector<double> percentages;
+  std::size_t at = 0;
+  while ((at = log.find("progress ", at)) != std::string::npos) {
+    at += 9;
+    percentages.push_back(std::stod(log.substr(at, log.find('%', at) - at)));
+  }
+  return percentages;
+}
+
+TEST(CommandLine, OffATerminalProgressComesAtEveryTenthAndAtTheGivenInterval) {
+  const auto out = scratch("progress");
+  const auto log = std::filesystem::temp_directory_path() / "mesosph_cli_progress.log";
+  const std::string run = "run " MESOSPH_CASES_DIR "/validation/incline_block.toml --out " +
+                          out.string() + " --threads 1";
+  ASSERT_EQ(run_mesosph(run, log), 0) << read_text(log);
+  const auto by_tenths = plain_progress_percentages(read_text(log));
+  // One line in each tenth, the first report that reaches it (progress comes every 64 steps of
+  // the 11 363), and one at 100 %: the run is far shorter than 600 s.
+  ASSERT_EQ(by_tenths.size(), 11u) << read_text(log);
+  for (std::size_t k = 0; k < by_tenths.size(); ++k)
+    EXPECT_EQ(static_cast<std::size_t>(by_tenths[k] / 10.0), k) << read_text(log);
+
+  std::filesystem::remove_all(out);
+  ASSERT_EQ(run_mesosph(run + " --progress-every 1e-4", log), 0) << read_text(log);
+  const auto by_time = plain_progress_percentages(read_text(log));
+  // Lines within the tenths too, still in order and ending at 100 %.
+  EXPECT_GT(by_time.size(), 2 * by_tenths.size()) << read_text(log);
+  EXPECT_TRUE(std::is_sorted(by_time.begin(), by_time.end()));
+  ASSERT_FALSE(by_time.empty());
+  EXPECT_DOUBLE_EQ(by_time.back(), 100.0);
+
+  std::filesystem::remove_all(out);
+  EXPECT_EQ(run_mesosph(run + " --progress-every 0", log), 2) << read_text(log);
+  EXPECT_NE(read_text(log).find("--progress-every"), std::string::npos) << read_text(log);
+  EXPECT_FALSE(std::filesystem::exists(out));
+  std::filesystem::remove(log);
 }
 
 TEST(CommandLine, ElementTakesTheReactivationRuleByItsCaseFileName) {
