@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "png_image.hpp"
 #include "synthetic_output.hpp"
@@ -35,6 +36,25 @@ int pixels_of(const testing::PngImage& image, const Rgb& rgb, int x0, int x1, in
     for (int x = std::max(0, x0); x < std::min(image.width, x1); ++x)
       count += colour_distance(image.at(x, y), wanted) <= 30 ? 1 : 0;
   return count;
+}
+
+// The probe map of the synthetic run: a red cross on each probe's starting point, grey
+// particles elsewhere (a lattice point away from every probe).
+void expect_crosses_on_grey_particles(const testing::PngImage& map, vtkPolyData* column,
+                                      const SceneDescription& scene,
+                                      const std::vector<ProbeParticle>& probes, double spacing) {
+  const FrameView view = probe_map_view(column, scene, probes, map.width, map.height);
+  for (const ProbeParticle& probe : probes) {
+    const auto p = view.to_pixel(probe.x, probe.y);
+    EXPECT_LE(colour_distance(map.at(static_cast<int>(p[0]), static_cast<int>(p[1])), {220, 0, 0}),
+              30)
+        << "cross of " << probe.label;
+  }
+  const auto between = view.to_pixel(5.5 * spacing, 8.5 * spacing);
+  EXPECT_LE(colour_distance(map.at(static_cast<int>(between[0]), static_cast<int>(between[1])),
+                            {175, 175, 175}),
+            12)
+      << "a grey particle";
 }
 
 TEST(MesoPlots, PanelsPerParticleCurvesPerTimeAndTheProbeMap) {
@@ -70,23 +90,11 @@ TEST(MesoPlots, PanelsPerParticleCurvesPerTimeAndTheProbeMap) {
           << "panel " << k << ", time " << t;
   }
 
-  // The probe map: a red cross on each probe's starting point, grey particles elsewhere.
   const auto map = read_png(s.files[2]);
   const SceneDescription scene = read_scene_file(run.dir / "scene.json");
   const auto column = read_vtp_frame(read_pvd_file(run.dir / "particles.pvd").front().file, {});
   const auto probes = read_probes(run.dir / "meso");
-  const FrameView view = probe_map_view(column, scene, probes, map.width, map.height);
-  for (const ProbeParticle& probe : probes) {
-    const auto p = view.to_pixel(probe.x, probe.y);
-    EXPECT_LE(colour_distance(map.at(static_cast<int>(p[0]), static_cast<int>(p[1])), {220, 0, 0}),
-              30)
-        << "cross of " << probe.label;
-  }
-  const auto between = view.to_pixel(5.5 * run.spacing, 8.5 * run.spacing);
-  EXPECT_LE(colour_distance(map.at(static_cast<int>(between[0]), static_cast<int>(between[1])),
-                            {175, 175, 175}),
-            12)
-      << "a grey particle";
+  expect_crosses_on_grey_particles(map, column, scene, probes, run.spacing);
   fs::remove_all(run.dir);
 }
 
@@ -120,18 +128,7 @@ TEST(MesoPlots, TheProbeMapOfARunWithoutParticleFilesShowsTheStartingLattice) {
   ASSERT_EQ(s.files.size(), 3u);
   const auto map = read_png(s.files[2]);
   const auto probes = read_probes(run.dir / "meso");
-  const FrameView view = probe_map_view(rebuilt, scene, probes, map.width, map.height);
-  for (const ProbeParticle& probe : probes) {
-    const auto p = view.to_pixel(probe.x, probe.y);
-    EXPECT_LE(colour_distance(map.at(static_cast<int>(p[0]), static_cast<int>(p[1])), {220, 0, 0}),
-              30)
-        << "cross of " << probe.label;
-  }
-  const auto between = view.to_pixel(5.5 * run.spacing, 8.5 * run.spacing);
-  EXPECT_LE(colour_distance(map.at(static_cast<int>(between[0]), static_cast<int>(between[1])),
-                            {175, 175, 175}),
-            12)
-      << "a grey particle";
+  expect_crosses_on_grey_particles(map, rebuilt, scene, probes, run.spacing);
   fs::remove_all(run.dir);
 }
 
