@@ -586,6 +586,13 @@ void register_run_command(CLI::App& app) {
         config = resume->config;
         session = resume->session;
       }
+#ifdef MESOSPH_HAVE_VIZ
+      // The pictures are drawn from the particle files: refused before the run, not after it.
+      if ((options->frames || options->video) && !config.output.particles)
+        throw scenario::CaseError(config.file.string(), "output.particles",
+                                  "false, but --frames and --video draw the particle files: set it "
+                                  "with --set output.particles=true, or leave the flags out");
+#endif
     } catch (const std::exception& e) {
       // CaseError and CheckpointError: bad input, nothing written.
       std::cerr << "error: " << e.what() << "\n";

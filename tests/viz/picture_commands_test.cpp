@@ -63,6 +63,22 @@ TEST(PictureCommands, RenderBadInputExitsTwoNamingTheFile) {
   fs::remove_all(run.dir);
 }
 
+// A case without particle files (output.particles = false) cannot be rendered after its run:
+// `run --frames` says so before the run, with exit 2 and nothing written.
+TEST(PictureCommands, RunFramesOfACaseWithoutParticleFilesIsRefusedBeforeTheRun) {
+  const fs::path out = testing::scratch_directory("cli_run_frames") / "out";
+  const std::string run = "run " MESOSPH_CASES_DIR "/validation/incline_block.toml --out " +
+                          out.string() + " --threads 1";
+  for (const char* flags : {" --frames", " --frames --video"}) {
+    const Outcome outcome = mesosph(run + flags, out);
+    EXPECT_EQ(outcome.code, 2) << outcome.output;
+    EXPECT_NE(outcome.output.find("incline_block.toml: output.particles: false"), std::string::npos)
+        << outcome.output;
+    EXPECT_FALSE(fs::exists(out)) << flags;
+  }
+  fs::remove_all(out.parent_path());
+}
+
 }  // namespace
 }  // namespace mesosph::viz
 
