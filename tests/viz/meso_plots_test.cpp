@@ -118,11 +118,13 @@ TEST(MesoPlots, TheProbeMapOfARunWithoutParticleFilesShowsTheStartingLattice) {
     EXPECT_NEAR(a[1], b[1], 1e-12) << "particle " << i;
   }
 
+  // The particle files lie beside scene.json; they are listed first, then removed.
+  std::vector<fs::path> particle_files;
   for (const auto& entry : fs::directory_iterator(run.dir))
     if (entry.path().extension() == ".pvd" || entry.path().extension() == ".vtp")
-      fs::remove(entry.path());
-  for (const auto& entry : fs::directory_iterator(run.dir))
-    if (entry.is_directory() && entry.path().filename() != "meso") fs::remove_all(entry.path());
+      particle_files.push_back(entry.path());
+  ASSERT_FALSE(particle_files.empty());
+  for (const fs::path& file : particle_files) fs::remove(file);
   ASSERT_FALSE(fs::exists(run.dir / "particles.pvd"));
   const MesoPlotSummary s = write_meso_plots(run.dir, 600, 440);
   ASSERT_EQ(s.files.size(), 3u);
