@@ -48,7 +48,7 @@ struct BenchMicroOptions {
   double state_megabytes = 300.0;
   int repeats = 11;
   double water_content = 0.0;  // > 0: the capillary bridges' virial is timed with the kernel
-  micro::Reactivation reactivation = micro::Reactivation::integrate_open_geometry;
+  micro::Reactivation reactivation = micro::Reactivation::renew_at_void_ratio;
 };
 
 double median(std::vector<double> v) {

@@ -91,7 +91,7 @@ std::string summary_json(const ElementCommand& c, const micro::ElementResult& r)
        << "  \"meso_volume\": \"" << micro::to_string(m.volume) << "\",\n"
        << "  \"reactivation\": \"" << micro::to_string(m.reactivation) << "\",\n"
        << "  \"final_strain\": " << c.options.final_strain << ",\n"
-       << "  \"strain_step\": " << c.options.strain_step << ",\n"
+       << "  \"strain_step\": " << r.strain_step << ",\n"
        << "  \"orientations\": " << r.orientations << ",\n"
        << "  \"seed\": " << c.options.seed << ",\n"
        << "  \"peak_q_over_p\": " << r.peak_q_over_p << ",\n"
@@ -199,7 +199,8 @@ void register_element_command(CLI::App& app) {
   sub->add_option("--strain", command->options.final_strain,
                   "final axial strain (triaxial, oedometer) or shear strain (shear)")
       ->capture_default_str();
-  sub->add_option("--step", command->options.strain_step, "strain per recorded step")
+  sub->add_option("--step", command->options.strain_step,
+                  "strain per recorded step; 0: 1e-4 p0 / 100 kPa, at most 1e-4")
       ->capture_default_str();
   sub->add_option("--water", command->options.micro.water_content,
                   "gravimetric water content (0.10 = 10 %)")

@@ -35,11 +35,10 @@ void add_micro_choice_option(CLI::App* command, const std::string& name, Choice*
 }
 
 inline void add_reactivation_option(CLI::App* command, micro::Reactivation* reactivation) {
-  add_micro_choice_option(
-      command, "--reactivation", reactivation,
-      {micro::Reactivation::integrate_open_geometry, micro::Reactivation::recreate_from_lengths,
-       micro::Reactivation::renew_failed},
-      "how a failed meso-structure comes back (as micro.reactivation)");
+  add_micro_choice_option(command, "--reactivation", reactivation,
+                          {micro::Reactivation::renew_at_void_ratio, micro::Reactivation::paper,
+                           micro::Reactivation::recreate_from_lengths},
+                          "how a failed meso-structure comes back (as micro.reactivation)");
 }
 
 inline void add_failure_label_option(CLI::App* command, micro::FailureLabel* label) {

@@ -164,7 +164,7 @@ void RveMaterial::update_stress(const StressUpdateInput& in, std::span<Mat3> str
 }
 
 std::vector<std::string> RveMaterial::indicator_names() const {
-  return {"active_fraction", "plastic", "capillary"};
+  return {"active_fraction", "plastic", "capillary", "void_ratio"};
 }
 
 void RveMaterial::indicators(std::size_t particle, std::span<double> out) const {
@@ -172,6 +172,7 @@ void RveMaterial::indicators(std::size_t particle, std::span<double> out) const 
   out[0] = s.active;
   out[1] = s.sliding;
   out[2] = s.bridged;
+  out[3] = model_.void_ratio(states_[particle]);
 }
 
 }  // namespace mesosph::material

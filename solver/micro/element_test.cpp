@@ -85,14 +85,23 @@ const char* to_string(ElementTestKind kind) {
   return "?";
 }
 
+double default_strain_step(double p0) {
+  return 1e-4 * std::min(1.0, p0 / 1e5);
+}
+
 void validate(const ElementTestOptions& o) {
   validate(o.micro);
   require(std::isfinite(o.p0) && o.p0 > 0.0 && o.p0 <= 1e8, "element.p0", o.p0, "(0, 1e8] Pa");
-  require(std::isfinite(o.final_strain) && o.final_strain > 0.0 && o.final_strain <= 0.5,
-          "element.strain", o.final_strain, "(0, 0.5]");
-  require(std::isfinite(o.strain_step) && o.strain_step > 0.0 && o.strain_step <= 1e-2 &&
+  // Simple shear reaches its critical state at shear strains of order one; the axial tests
+  // stop at half their length.
+  const double largest_strain = o.kind == ElementTestKind::shear ? 2.0 : 0.5;
+  require(std::isfinite(o.final_strain) && o.final_strain > 0.0 && o.final_strain <= largest_strain,
+          "element.strain", o.final_strain,
+          o.kind == ElementTestKind::shear ? "(0, 2] (shear strain)" : "(0, 0.5]");
+  require(std::isfinite(o.strain_step) && o.strain_step >= 0.0 && o.strain_step <= 1e-2 &&
               o.strain_step <= o.final_strain,
-          "element.strain_step", o.strain_step, "(0, min(1e-2, element.strain)]");
+          "element.strain_step", o.strain_step,
+          "0 (scaled with element.p0) or (0, min(1e-2, element.strain)]");
   require(o.orientations >= 12 && o.orientations <= 200000, "element.orientations", o.orientations,
           "[12, 200000]");
   require(
@@ -100,14 +109,17 @@ void validate(const ElementTestOptions& o) {
       "element.stress_tolerance", o.stress_tolerance, "(0, 0.1]");
 }
 
-ElementResult run_element_test(const ElementTestOptions& o) {
-  validate(o);
+ElementResult run_element_test(const ElementTestOptions& options) {
+  validate(options);
+  ElementTestOptions o = options;
+  if (o.strain_step == 0.0) o.strain_step = std::min(default_strain_step(o.p0), o.final_strain);
   const auto start = std::chrono::steady_clock::now();
   auto orientations =
       std::make_shared<const OrientationSet>(OrientationSet::quadrature(o.orientations, o.seed));
   const RveModel model(o.micro, orientations);
   ElementResult result;
   result.orientations = orientations->size();
+  result.strain_step = o.strain_step;
 
   // Isotropic confinement: strain of the single-meso-structure compression gives K = p0 / eps_v.
   RveState state = model.isotropic_state(o.p0);

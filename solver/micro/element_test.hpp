@@ -23,11 +23,16 @@ struct ElementTestOptions {
   MicroParameters micro;
   double p0 = 1e5;             // Pa, confining pressure (isotropic: target of the compression)
   double final_strain = 0.10;  // axial strain (triaxial, oedometer) or shear strain gamma (shear)
-  double strain_step = 1e-4;   // per recorded step
-  int orientations = 1000;     // approximate count of the orientation quadrature
-  std::uint64_t seed = 1;      // psi jitter
+  // Strain per recorded step; 0: 1e-4 p0 / 100 kPa, at most 1e-4 (default_strain_step). Linear
+  // contacts store an elastic strain p0 / K, so a step scaled with p0 changes the stress by the
+  // same share of p0 at every confinement: 1 kPa then repeats 100 kPa with strains divided by 100.
+  double strain_step = 0.0;
+  int orientations = 1000;         // approximate count of the orientation quadrature
+  std::uint64_t seed = 1;          // psi jitter
   double stress_tolerance = 1e-3;  // mixed control: allowed |sigma - target| / p0
 };
+
+double default_strain_step(double p0);
 
 // Throws std::invalid_argument naming the option (element.p0, element.strain, ...).
 void validate(const ElementTestOptions& options);
@@ -47,6 +52,7 @@ struct ElementRecord {
 struct ElementResult {
   std::vector<ElementRecord> records;
   int orientations = 0;
+  double strain_step = 0.0;  // the step taken (ElementTestOptions::strain_step resolved)
   double peak_q_over_p = 0.0;
   double axial_strain_at_peak = 0.0;
   // Peak mobilised friction angle. Triaxial (and the kinds without a Mohr-Coulomb reading):

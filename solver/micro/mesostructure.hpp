@@ -10,8 +10,9 @@
 
 namespace mesosph::micro {
 
-// The virgin meso-structure (d = 2r, alpha1 = alpha2 = alpha0, no force): its imposed lengths
-// (Eq. 9) and opening angle, for Reactivation::renew_failed.
+// A newborn meso-structure (d = 2r, alpha1 = alpha2 = alpha, no force): its imposed lengths (Eq. 9)
+// and opening angle. The virgin one (alpha0 from e0) in the model's constants; under
+// Reactivation::renew_at_void_ratio, RveModel sets alpha from the RVE's void ratio at each update.
 struct VirginMesostructure {
   double l_axis = 0.0;     // l1 = 2 (1 + 2 cos(alpha0))
   double l_lateral = 0.0;  // l2 = l3 = 4 sin(alpha0)
@@ -23,7 +24,7 @@ struct MesoConstants {
   double label_per_mesostructure = 1.0;  // 1: per meso-structure, 0: per hexagon (FailureLabel)
   double volume_polyhedron = 1.0;        // 1: polyhedron, 0: box (MesoVolume); exactly 0 or 1
   bool recreate_open_hexagons = false;   // Reactivation::recreate_from_lengths
-  bool renew_failed = false;             // Reactivation::renew_failed
+  bool renew_failed = false;             // replace failed meso-structures by `virgin`
   VirginMesostructure virgin;
   double volume_scale = 1.0;  // multiplies V~ (a check: 2 V~ must halve the stress)
 };

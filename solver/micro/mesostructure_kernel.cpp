@@ -4,11 +4,10 @@
 // change any result; it only lets the compiler evaluate both arms. It is also compiled with
 // -fschedule-insns -fsched-pressure, which interleaves the two hexagons' dependency chains.
 
-#include "solver/micro/mesostructure.hpp"
-
 #include <algorithm>
 #include <limits>
 
+#include "solver/micro/mesostructure.hpp"
 #include "solver/micro/rve.hpp"
 
 namespace mesosph::micro {
@@ -30,9 +29,9 @@ inline __attribute__((always_inline)) double lateral_pair_virial(double l_latera
   return gap > 0.0 ? 2.0 * kn * gap * l_lateral : 0.0;
 }
 
-// Reactivation::renew_failed: the hexagon of a renewed meso-structure takes the virgin geometry
-// (d = 2r, alpha0, no force): in contact, so counted as contributing, and carrying nothing until
-// compressed. Field by field, so that the selects stay in vector registers.
+// Reactivation::renew_at_void_ratio: the hexagon of a renewed meso-structure takes the newborn
+// geometry (d = 2r, the birth angle, no force): in contact, so counted as contributing, and
+// carrying nothing until compressed. Field by field, so that the selects stay in vector registers.
 inline __attribute__((always_inline)) HexagonUpdate renewed(const HexagonUpdate u, bool renew,
                                                             const VirginMesostructure v) {
   HexagonUpdate out = u;
@@ -87,53 +86,53 @@ void advance_all(const OrientationSet& orientations, double* __restrict fields, 
 
 // The loop body, shared by the two loops below (a macro, not a function: GCC 12 only vectorises
 // the loop when every array access is visible in it as base[m]).
-#define MESOSPH_MESO_STEP_BODY                                                                 \
-  /* Eq. 7: delta l_k = -l_k (e_k . delta eps . e_k), compression-positive strain. */          \
-  const double strain_n =                                                                      \
-      n0[m] * e0 + n1[m] * e1 + n2[m] * e2 + n3[m] * e3 + n4[m] * e4 + n5[m] * e5;             \
-  const double strain_t =                                                                      \
-      t0[m] * e0 + t1[m] * e1 + t2[m] * e2 + t3[m] * e3 + t4[m] * e4 + t5[m] * e5;             \
-  const double strain_w =                                                                      \
-      w0[m] * e0 + w1[m] * e1 + w2[m] * e2 + w3[m] * e3 + w4[m] * e4 + w5[m] * e5;             \
-  const double ln_imposed = l_n[m] * (1.0 - strain_n);                                         \
-  const double lt_imposed = l_t[m] * (1.0 - strain_t);                                         \
-  const double lw_imposed = l_w[m] * (1.0 - strain_w);                                         \
-  /* Both hexagons receive the same l1 and are otherwise independent (hmodel.md section 4). */ \
-  const HexagonUpdate ua_step = advance_hexagon<Recreate>(                                     \
-      ln_imposed, lt_imposed, HexagonState{a_ov1[m], a_ov2[m], a_s[m], a_c[m], a_t[m]}, hk);   \
-  const HexagonUpdate ub_step = advance_hexagon<Recreate>(                                     \
-      ln_imposed, lw_imposed, HexagonState{b_ov1[m], b_ov2[m], b_s[m], b_c[m], b_t[m]}, hk);   \
-  /* Reactivation::renew_failed: a failed meso-structure is replaced by a virgin one. */       \
-  const bool renew = Renew && ua_step.forces.contributing * ub_step.forces.contributing < 0.5; \
-  const double ln = renew ? virgin.l_axis : ln_imposed;                                        \
-  const double lt = renew ? virgin.l_lateral : lt_imposed;                                     \
-  const double lw = renew ? virgin.l_lateral : lw_imposed;                                     \
-  const HexagonUpdate ua = renewed(ua_step, renew, virgin);                                    \
-  const HexagonUpdate ub = renewed(ub_step, renew, virgin);                                    \
-  l_n[m] = ln;                                                                                 \
-  l_t[m] = lt;                                                                                 \
-  l_w[m] = lw;                                                                                 \
-  a_ov1[m] = ua.state.overlap_inclined;                                                        \
-  a_ov2[m] = ua.state.overlap_vertical;                                                        \
-  a_s[m] = ua.state.sin_alpha;                                                                 \
-  a_c[m] = ua.state.cos_alpha;                                                                 \
-  a_t[m] = ua.state.tangential;                                                                \
-  b_ov1[m] = ub.state.overlap_inclined;                                                        \
-  b_ov2[m] = ub.state.overlap_vertical;                                                        \
-  b_s[m] = ub.state.sin_alpha;                                                                 \
-  b_c[m] = ub.state.cos_alpha;                                                                 \
-  b_t[m] = ub.state.tangential;                                                                \
-  const HexagonForces ha = ua.forces;                                                          \
-  const HexagonForces hb = ub.forces;                                                          \
-  /* Label per meso-structure: an open hexagon removes both; per hexagon: only itself. */      \
-  const double fa = PerMesoLabel ? ha.contributing * hb.contributing : ha.contributing;        \
-  const double fb = PerMesoLabel ? fa : hb.contributing;                                       \
-  const double vnn = fa * ha.axial_virial + fb * hb.axial_virial + apex_virial(ln, kn);        \
-  const double vtt = fa * ha.lateral_virial + lateral_pair_virial(lt, kn);                     \
-  const double vww = fb * hb.lateral_virial + lateral_pair_virial(lw, kn);                     \
-  const double polyhedron = lt * lw * (ln + ha.d_vertical + hb.d_vertical) * (1.0 / 6.0);      \
-  const double box = ln * lt * lw;                                                             \
-  const double volume = volume_scale * (Polyhedron ? polyhedron : box);                        \
+#define MESOSPH_MESO_STEP_BODY                                                                   \
+  /* Eq. 7: delta l_k = -l_k (e_k . delta eps . e_k), compression-positive strain. */            \
+  const double strain_n =                                                                        \
+      n0[m] * e0 + n1[m] * e1 + n2[m] * e2 + n3[m] * e3 + n4[m] * e4 + n5[m] * e5;               \
+  const double strain_t =                                                                        \
+      t0[m] * e0 + t1[m] * e1 + t2[m] * e2 + t3[m] * e3 + t4[m] * e4 + t5[m] * e5;               \
+  const double strain_w =                                                                        \
+      w0[m] * e0 + w1[m] * e1 + w2[m] * e2 + w3[m] * e3 + w4[m] * e4 + w5[m] * e5;               \
+  const double ln_imposed = l_n[m] * (1.0 - strain_n);                                           \
+  const double lt_imposed = l_t[m] * (1.0 - strain_t);                                           \
+  const double lw_imposed = l_w[m] * (1.0 - strain_w);                                           \
+  /* Both hexagons receive the same l1 and are otherwise independent (hmodel.md section 4). */   \
+  const HexagonUpdate ua_step = advance_hexagon<Recreate>(                                       \
+      ln_imposed, lt_imposed, HexagonState{a_ov1[m], a_ov2[m], a_s[m], a_c[m], a_t[m]}, hk);     \
+  const HexagonUpdate ub_step = advance_hexagon<Recreate>(                                       \
+      ln_imposed, lw_imposed, HexagonState{b_ov1[m], b_ov2[m], b_s[m], b_c[m], b_t[m]}, hk);     \
+  /* Reactivation::renew_at_void_ratio: a failed meso-structure is replaced by a newborn one. */ \
+  const bool renew = Renew && ua_step.forces.contributing * ub_step.forces.contributing < 0.5;   \
+  const double ln = renew ? virgin.l_axis : ln_imposed;                                          \
+  const double lt = renew ? virgin.l_lateral : lt_imposed;                                       \
+  const double lw = renew ? virgin.l_lateral : lw_imposed;                                       \
+  const HexagonUpdate ua = renewed(ua_step, renew, virgin);                                      \
+  const HexagonUpdate ub = renewed(ub_step, renew, virgin);                                      \
+  l_n[m] = ln;                                                                                   \
+  l_t[m] = lt;                                                                                   \
+  l_w[m] = lw;                                                                                   \
+  a_ov1[m] = ua.state.overlap_inclined;                                                          \
+  a_ov2[m] = ua.state.overlap_vertical;                                                          \
+  a_s[m] = ua.state.sin_alpha;                                                                   \
+  a_c[m] = ua.state.cos_alpha;                                                                   \
+  a_t[m] = ua.state.tangential;                                                                  \
+  b_ov1[m] = ub.state.overlap_inclined;                                                          \
+  b_ov2[m] = ub.state.overlap_vertical;                                                          \
+  b_s[m] = ub.state.sin_alpha;                                                                   \
+  b_c[m] = ub.state.cos_alpha;                                                                   \
+  b_t[m] = ub.state.tangential;                                                                  \
+  const HexagonForces ha = ua.forces;                                                            \
+  const HexagonForces hb = ub.forces;                                                            \
+  /* Label per meso-structure: an open hexagon removes both; per hexagon: only itself. */        \
+  const double fa = PerMesoLabel ? ha.contributing * hb.contributing : ha.contributing;          \
+  const double fb = PerMesoLabel ? fa : hb.contributing;                                         \
+  const double vnn = fa * ha.axial_virial + fb * hb.axial_virial + apex_virial(ln, kn);          \
+  const double vtt = fa * ha.lateral_virial + lateral_pair_virial(lt, kn);                       \
+  const double vww = fb * hb.lateral_virial + lateral_pair_virial(lw, kn);                       \
+  const double polyhedron = lt * lw * (ln + ha.d_vertical + hb.d_vertical) * (1.0 / 6.0);        \
+  const double box = ln * lt * lw;                                                               \
+  const double volume = volume_scale * (Polyhedron ? polyhedron : box);                          \
   const double wm = weight[m];
 
   // Pointers of one block, for the body above: the state of the block, and the shared frame

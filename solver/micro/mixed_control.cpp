@@ -109,22 +109,29 @@ MixedResult MixedController::step(const RveModel& model, RveState& state,
   best.stress = stress;
   best.residual = max_abs(r, k);
 
-  // Initial Jacobian: isotropic elastic stiffness d sigma_c / d eps_c on the unknowns.
+  // Initial Jacobian: isotropic elastic stiffness d sigma_c / d eps_c on the unknowns. Also the
+  // fallback where the secant Jacobian has become singular: an RVE whose meso-structures all
+  // carry nothing (renewed ones are born touching, with no force) has a zero secant, and the
+  // elastic one then compresses it back into contact.
   const ElasticModuli& moduli = model.elastic_moduli();
   const double lambda = moduli.bulk - 2.0 / 3.0 * moduli.shear;
   Matrix& jacobian = jacobian_;
-  for (int i = 0; i < k && !primed_; ++i) {
-    for (int j = 0; j < k; ++j) {
-      const int a = unknown[static_cast<std::size_t>(i)], b = unknown[static_cast<std::size_t>(j)];
-      if (a < 3 && b < 3) {
-        jacobian[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] =
-            (a == b ? 2.0 * moduli.shear : 0.0) + lambda;
-      } else {
-        jacobian[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] =
-            a == b ? 2.0 * moduli.shear : 0.0;
+  const auto elastic_jacobian = [&] {
+    for (int i = 0; i < k; ++i) {
+      for (int j = 0; j < k; ++j) {
+        const int a = unknown[static_cast<std::size_t>(i)],
+                  b = unknown[static_cast<std::size_t>(j)];
+        if (a < 3 && b < 3) {
+          jacobian[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] =
+              (a == b ? 2.0 * moduli.shear : 0.0) + lambda;
+        } else {
+          jacobian[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] =
+              a == b ? 2.0 * moduli.shear : 0.0;
+        }
       }
     }
-  }
+  };
+  if (!primed_) elastic_jacobian();
 
   primed_ = true;
   int iteration = 0;
@@ -148,7 +155,10 @@ MixedResult MixedController::step(const RveModel& model, RveState& state,
       }
     }
     Vector dx{};
-    if (!solve_small(jacobian, r, k, dx)) break;
+    if (!solve_small(jacobian, r, k, dx)) {
+      elastic_jacobian();
+      if (!solve_small(jacobian, r, k, dx)) break;
+    }
     for (int i = 0; i < k; ++i) dx[static_cast<std::size_t>(i)] = -dx[static_cast<std::size_t>(i)];
     const double largest = max_abs(dx, k);
     if (!(largest <= control.max_unknown_step)) {

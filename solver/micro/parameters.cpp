@@ -1,9 +1,11 @@
 #include "solver/micro/parameters.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace mesosph::micro {
 namespace {
@@ -65,6 +67,30 @@ double initial_opening_angle(double e0) {
   return 0.5 * (low + high);
 }
 
+double opening_angle_of_void_ratio(double e) {
+  constexpr int nodes = 4096;
+  struct Table {
+    double e_max = 0.0, step = 0.0;
+    std::vector<double> alpha;
+    Table() : e_max(max_void_ratio()), step(e_max / (nodes - 1)), alpha(nodes) {
+      alpha[0] = initial_opening_angle(1e-12);
+      for (int i = 1; i < nodes - 1; ++i)
+        alpha[static_cast<std::size_t>(i)] = initial_opening_angle(i * step);
+      alpha[nodes - 1] = alpha_of_max_void_ratio();
+    }
+  };
+  static const Table table;
+  const double at = std::clamp(e / table.step, 0.0, nodes - 1.000001);
+  const auto i = static_cast<std::size_t>(at);
+  const double f = at - static_cast<double>(i);
+  double alpha = (1.0 - f) * table.alpha[i] + f * table.alpha[i + 1];
+  // Newton on Eq. 21; its slope vanishes only at the maximum, where the table is exact.
+  const double s = std::sin(alpha), c = std::cos(alpha);
+  const double slope = 2.0 / pi * (2.0 * s * c * (3.0 + 2.0 * c) - 2.0 * s * s * s);
+  if (slope > 1e-6) alpha -= (void_ratio_of_opening_angle(alpha) - e) / slope;
+  return alpha;
+}
+
 void validate(const MicroParameters& p) {
   require_range("micro.kn_over_r", p.kn_over_r, 0.0, 1e13, true, false);
   require_range("micro.kt_over_kn", p.kt_over_kn, 0.0, 10.0, false, false);
@@ -88,12 +114,12 @@ const char* to_string(MesoVolume volume) {
 }
 const char* to_string(Reactivation reactivation) {
   switch (reactivation) {
-    case Reactivation::integrate_open_geometry:
-      return "integrate_open_geometry";
+    case Reactivation::renew_at_void_ratio:
+      return "renew_at_void_ratio";
+    case Reactivation::paper:
+      return "paper";
     case Reactivation::recreate_from_lengths:
       return "recreate_from_lengths";
-    case Reactivation::renew_failed:
-      return "renew_failed";
   }
   return "unknown";
 }

@@ -26,20 +26,24 @@ enum class MesoVolume {
   box,         // l1 l2 l3 (does not reproduce Eq. 21; kept for comparison)
 };
 
-// How an open hexagon comes back, hmodel.md section 6 rule 3.
+// How a failed meso-structure (an open hexagon, or one outside the opening-angle guard) comes
+// back, hmodel.md section 6 rule 3, and whether new ones are born (docs/critical-state.md).
 enum class Reactivation {
-  // Keep integrating the geometry of the open hexagon with zero forces (2D-code way); it is active
-  // again as soon as both its overlaps are non-negative, with T = 0.
-  integrate_open_geometry,
-  // While open, follow only the imposed lengths; re-create the hexagon (T1 = 0,
-  // N2 = N1 cos(alpha)) as soon as such a configuration with non-negative overlaps fits them.
+  // Default. A failed meso-structure is replaced in the same orientation by one born at the RVE's
+  // current void ratio: touching, no force, with the opening angle that Eq. 21 gives for that void
+  // ratio. Continued shearing then reaches a critical state, the same void ratio and stress ratio
+  // from dense and loose packings. Where the RVE is looser than any meso-structure (e above the
+  // maximum of Eq. 21) none is born: failed ones follow the paper's rule until it is compacted.
+  // Departs from the paper's "no new local meso-structure can appear during a loading program".
+  renew_at_void_ratio,
+  // The paper's rule (Sec. 3.4): keep integrating the geometry of the open hexagon with zero
+  // forces; it is active again as soon as both its overlaps are non-negative, with T = 0. No
+  // meso-structure is ever born: under continued shear the RVE loses its contacts and softens.
+  paper,
+  // A variant of the paper's rule: while open, follow only the imposed lengths; re-create the
+  // hexagon (T1 = 0, N2 = N1 cos(alpha)) as soon as such a configuration with non-negative
+  // overlaps fits them.
   recreate_from_lengths,
-  // Beyond the paper (which lets no new meso-structure appear): a meso-structure that fails (a
-  // hexagon opens or leaves the opening-angle range) is replaced in the same orientation by a
-  // virgin one, touching with no force. The gap the flow opened is forgotten, so the next
-  // compression in that direction is carried at once, as grains that separate find new
-  // neighbours; with the paper's rule the same gap has to be closed by as much compression.
-  renew_failed,
 };
 
 // Beyond V* ~ 1.85 the quartic of Eq. 27 rises again, which no capillary bridge between touching
@@ -70,7 +74,7 @@ struct MicroParameters {
   LateralClosure closure = LateralClosure::with_g2;
   FailureLabel label = FailureLabel::per_mesostructure;
   MesoVolume volume = MesoVolume::polyhedron;
-  Reactivation reactivation = Reactivation::integrate_open_geometry;
+  Reactivation reactivation = Reactivation::renew_at_void_ratio;
   CapillaryFit capillary_fit = CapillaryFit::clamp_at_minimum;
   CapillaryBridges capillary_bridges = CapillaryBridges::until_rupture;
   // The wait of open blocks (RveState::blocks): a block of meso_block meso-structures with no
@@ -86,6 +90,11 @@ void validate(const MicroParameters& parameters);
 // on its monotonic branch (about 35.6 to 74.7 degrees). Throws std::invalid_argument if e0 is
 // outside (0, e_max).
 double initial_opening_angle(double e0);
+
+// The same inverse of Eq. 21 for many calls (the birth angle of Reactivation::renew_at_void_ratio,
+// once per RVE update): a table in e with one Newton step, within 1e-12 rad of the bisection.
+// e must lie in (0, max_void_ratio()).
+double opening_angle_of_void_ratio(double e);
 
 // Void ratio of Eq. 21 for an opening angle alpha (radians).
 double void_ratio_of_opening_angle(double alpha);

@@ -111,7 +111,9 @@ RveModel::RveModel(const MicroParameters& parameters,
   constants_.volume_polyhedron = parameters_.volume == MesoVolume::polyhedron ? 1.0 : 0.0;
   constants_.recreate_open_hexagons =
       parameters_.reactivation == Reactivation::recreate_from_lengths;
-  constants_.renew_failed = parameters_.reactivation == Reactivation::renew_failed;
+  birth_at_void_ratio_ = parameters_.reactivation == Reactivation::renew_at_void_ratio;
+  constants_.renew_failed = birth_at_void_ratio_;
+  max_void_ratio_ = max_void_ratio();
   constants_.virgin.sin_alpha = std::sin(alpha0_);
   constants_.virgin.cos_alpha = std::cos(alpha0_);
   constants_.virgin.l_axis = 2.0 * (1.0 + 2.0 * constants_.virgin.cos_alpha);
@@ -229,6 +231,7 @@ RveState RveModel::isotropic_state(double p0) const {
     const auto field = static_cast<MesoField>(f);
     for (int m = 0; m < full.stride; ++m) full.at(field, m) = one.value(field, 0);
   }
+  full.volumetric_strain = one.volumetric_strain;
   refresh(full);
   return full;
 }
@@ -292,13 +295,43 @@ Eigen::Matrix3d RveModel::confine(RveState& state, const Eigen::Matrix3d& target
   return applied;
 }
 
+double RveModel::void_ratio(const RveState& state) const {
+  return (1.0 + parameters_.e0) * std::exp(state.volumetric_strain) - 1.0;
+}
+
+const MesoConstants& RveModel::constants_at(double volumetric_strain,
+                                            MesoConstants& scratch) const {
+  if (!birth_at_void_ratio_) return constants_;
+  scratch = constants_;
+  const double e = (1.0 + parameters_.e0) * std::exp(volumetric_strain) - 1.0;
+  if (!(e > 0.0 && e < max_void_ratio_)) {
+    // Looser than the loosest meso-structure (or a void ratio no packing has): none is born, and
+    // the failed ones follow the paper's rule until the RVE is compacted back.
+    scratch.renew_failed = false;
+    return scratch;
+  }
+  const double alpha = opening_angle_of_void_ratio(e);  // Eq. 21 inverted
+  scratch.virgin.sin_alpha = std::sin(alpha);
+  scratch.virgin.cos_alpha = std::cos(alpha);
+  scratch.virgin.l_axis = 2.0 * (1.0 + 2.0 * scratch.virgin.cos_alpha);  // Eq. 9, d = 2r
+  scratch.virgin.l_lateral = 4.0 * scratch.virgin.sin_alpha;
+  return scratch;
+}
+
 void RveModel::substeps(RveState& state, const std::array<double, 6>& strain_compression,
                         int count) const {
+  // Compression-positive strain: its trace is minus the volumetric strain's increment.
+  const double volumetric_step =
+      -(strain_compression[0] + strain_compression[1] + strain_compression[2]);
+  MesoConstants scratch;
+  const MesoConstants& constants =
+      constants_at(state.volumetric_strain + count * volumetric_step, scratch);
   MesoSums sums;
   for (int i = 0; i < count; ++i) {
     advance_mesostructures(*orientations_, state.fields.data(), state.stride, strain_compression,
-                           constants_, i + 1 == count ? &sums : nullptr);
+                           constants, i + 1 == count ? &sums : nullptr);
   }
+  state.volumetric_strain += count * volumetric_step;
   finish(state, sums);
 }
 
@@ -420,12 +453,6 @@ void RveModel::update_blocks(RveState& state, const std::array<double, 6>& strai
   if (counts) *counts = {advanced, waited};
 }
 
-void RveModel::attach_blocks(RveState& state) const {
-  if (!blocks_wait_ || !state.blocks.empty()) return;
-  state.blocks.assign(static_cast<std::size_t>(state.stride / meso_block), {});
-  refresh_blocks(state);
-}
-
 void RveModel::refresh_blocks(RveState& state) const {
   const int blocks = state.stride / meso_block;
   for (int b = 0; b < blocks; ++b) {
@@ -458,7 +485,7 @@ void RveModel::finish(RveState& state, MesoSums sums) const {
 }
 
 bool RveModel::has_free_strain_bound() const {
-  // Renewed meso-structures are virgin, in contact: under renew_failed no gap is ever positive.
+  // Meso-structures born in contact: under renew_at_void_ratio no gap is ever positive.
   return !capillary_ && !constants_.recreate_open_hexagons && !constants_.renew_failed;
 }
 

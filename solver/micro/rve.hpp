@@ -80,6 +80,9 @@ struct RveState {
   double free_strain = 0.0;
   // One per block of the state where the blocks' wait applies, else empty.
   std::vector<BlockWait> blocks;
+  // Natural volumetric strain ln(V / V_virgin) since the virgin state, tension-positive: the
+  // RVE's void ratio is (1 + e0) exp(volumetric_strain) - 1 (Reactivation::renew_at_void_ratio).
+  double volumetric_strain = 0.0;
   // Blocks with a bound or strain pending. While 0 the update advances the RVE in one run and
   // reads `blocks` only for blocks its advance leaves with no contribution. Recomputed from
   // `blocks`, not checkpointed.
@@ -167,6 +170,8 @@ class RveModel {
   // Tension-positive stress of the last update (material frame).
   Eigen::Matrix3d stress(const RveState& state) const;
   double active_fraction(const RveState& state) const { return state.active_fraction; }
+  // The RVE's void ratio from its volumetric strain: (1 + e0) exp(eps_v) - 1.
+  double void_ratio(const RveState& state) const;
 
   // Moduli of the fully active, elastic, isotropically confined RVE (linear contacts: they do not
   // depend on p0 to first order). An upper bound of the current tangent, safe for the time step.
@@ -179,9 +184,6 @@ class RveModel {
   void refresh_free_strain(RveState& state) const;
   // Whether states of this model carry RveState::blocks.
   bool blocks_wait() const { return blocks_wait_; }
-  // Gives a state without blocks those of this model, with nothing pending (a checkpoint
-  // written before the blocks' wait); nothing where the model has none.
-  void attach_blocks(RveState& state) const;
 
   // The strain an RVE with these closure sums can take before any contact can close (see
   // RveState::free_strain): closure_gap / (2 K longest_length), K the bound below, 0 if the
@@ -224,6 +226,11 @@ class RveModel {
   void advance_whole(RveState& state, const std::array<double, 6>& strain_compression) const;
   void finish(RveState& state, MesoSums sums) const;
 
+  // The constants of one advance from `volumetric_strain` (the RVE's after it): under
+  // renew_at_void_ratio, meso-structures are born at that void ratio, or not at all where it is
+  // beyond Eq. 21's maximum; the model's own constants otherwise.
+  const MesoConstants& constants_at(double volumetric_strain, MesoConstants& scratch) const;
+
   MicroParameters parameters_;
   std::shared_ptr<const OrientationSet> orientations_;
   std::shared_ptr<const OrientationSet> single_;  // one frame: isotropic confinement
@@ -233,6 +240,8 @@ class RveModel {
   std::shared_ptr<const CapillaryModel> capillary_;
   double closure_amplification_ = 0.0;
   bool blocks_wait_ = false;
+  bool birth_at_void_ratio_ = false;
+  double max_void_ratio_ = 0.0;      // of Eq. 21
   double least_block_weight_ = 0.0;  // the least orientation weight of a block
 };
 

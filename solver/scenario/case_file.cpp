@@ -357,12 +357,12 @@ CaseConfig read(const toml::table& root, const std::string& file) {
                    ? micro::MesoVolume::polyhedron
                    : micro::MesoVolume::box;
     const std::string reactivation =
-        t.choice("reactivation", "integrate_open_geometry",
-                 {"integrate_open_geometry", "recreate_from_lengths", "renew_failed"});
-    p.reactivation =
-        reactivation == "integrate_open_geometry" ? micro::Reactivation::integrate_open_geometry
-        : reactivation == "recreate_from_lengths" ? micro::Reactivation::recreate_from_lengths
-                                                  : micro::Reactivation::renew_failed;
+        t.choice("reactivation", "renew_at_void_ratio",
+                 {"renew_at_void_ratio", "paper", "recreate_from_lengths"});
+    p.reactivation = reactivation == "paper" ? micro::Reactivation::paper
+                     : reactivation == "recreate_from_lengths"
+                         ? micro::Reactivation::recreate_from_lengths
+                         : micro::Reactivation::renew_at_void_ratio;
     p.capillary_fit = t.choice("capillary_fit", "clamp_at_minimum",
                                {"clamp_at_minimum", "raw_polynomial"}) == "clamp_at_minimum"
                           ? micro::CapillaryFit::clamp_at_minimum

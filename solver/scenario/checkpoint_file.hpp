@@ -27,9 +27,10 @@ namespace mesosph::scenario {
 // 3: the simulation section ends with the material's positions at its last neighbour search.
 // 4: the loop state holds the bulk front.
 // 5: each RVE holds the waits of its blocks of meso-structures, and the material their counters.
-inline constexpr std::uint32_t checkpoint_format_version = 5;
-// Read as well: a format 4 file's RVEs take up their blocks' waits with nothing pending.
-inline constexpr std::uint32_t oldest_readable_checkpoint_version = 4;
+// 6: each RVE holds its volumetric strain (its void ratio, where meso-structures are born).
+inline constexpr std::uint32_t checkpoint_format_version = 6;
+// An older file's RVEs lack their void ratio: not read.
+inline constexpr std::uint32_t oldest_readable_checkpoint_version = 6;
 
 struct CheckpointHeader {
   std::uint32_t version = checkpoint_format_version;

@@ -203,6 +203,7 @@ std::string encode_material(const material::Material& material) {
     for (double v : s.stress_compression) w.f64(v);
     w.f64(s.mean_volume);
     w.f64(s.active_fraction);
+    w.f64(s.volumetric_strain);
     w.u32(static_cast<std::uint32_t>(s.blocks.size()));
     for (const micro::BlockWait& b : s.blocks) {
       for (double v : b.pending) w.f64(v);
@@ -219,8 +220,7 @@ std::string encode_material(const material::Material& material) {
 }
 
 void restore_material(material::Material& material, std::string_view bytes, const std::string& file,
-                      std::uint32_t version) {
-  const bool has_blocks = version >= 5;
+                      std::uint32_t /*version: all readable ones hold the same section*/) {
   BinaryReader r(bytes, file, "section material");
   auto* rve = dynamic_cast<material::RveMaterial*>(&material);
   const std::uint8_t kind = r.u8();
@@ -243,14 +243,7 @@ void restore_material(material::Material& material, std::string_view bytes, cons
     for (double& v : s.stress_compression) v = r.f64();
     s.mean_volume = r.f64();
     s.active_fraction = r.f64();
-    if (!has_blocks) {
-      // Only a state that fits the model (restore names one that does not).
-      const micro::OrientationSet& set = rve->model().orientations();
-      if (s.count == set.size() && s.stride == set.stride() &&
-          s.fields.size() == static_cast<std::size_t>(micro::meso_field_count * s.stride))
-        rve->model().attach_blocks(s);
-      continue;
-    }
+    s.volumetric_strain = r.f64();
     const std::uint32_t blocks = r.u32();
     if (blocks > static_cast<std::uint32_t>(s.stride))
       r.fail(std::to_string(blocks) + " waiting blocks in an RVE of " + std::to_string(s.stride) +
@@ -266,8 +259,8 @@ void restore_material(material::Material& material, std::string_view bytes, cons
   read_same_size(r, pending, n, "pending strain");
   const std::uint64_t updates = r.u64();
   const std::uint64_t deferred = r.u64();
-  const std::uint64_t block_updates = has_blocks ? r.u64() : 0;
-  const std::uint64_t block_waits = has_blocks ? r.u64() : 0;
+  const std::uint64_t block_updates = r.u64();
+  const std::uint64_t block_waits = r.u64();
   r.finish();
   try {
     rve->restore(std::move(states), std::move(pending), updates, deferred, block_updates,

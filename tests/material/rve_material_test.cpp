@@ -18,6 +18,14 @@ RveMaterialParameters small_rve(double lazy_tolerance) {
   return p;
 }
 
+// Under the paper's rule an extension leaves the RVE without contact (under the default rule
+// meso-structures are born touching): what the waits of stress-free RVEs are for.
+RveMaterialParameters small_rve_papers_rule() {
+  RveMaterialParameters p = small_rve(0.0);
+  p.micro.reactivation = micro::Reactivation::paper;
+  return p;
+}
+
 Mat3 diagonal(double xx, double yy, double zz) {
   Mat3 s = Mat3::Zero();
   s(0, 0) = xx, s(1, 1) = yy, s(2, 2) = zz;
@@ -116,7 +124,7 @@ TEST(RveMaterial, AStressFreeRveWaitsUntilItsContactsCanCloseAndThenAppliesTheSu
   // Opened by an isotropic extension of 1e-4, the RVE carries nothing. Increments of a tenth of
   // its free strain are deferred (stress exactly zero) until their sum reaches it; the update
   // that follows applies the sum, as an eager material does in one update.
-  RveMaterialParameters waits = small_rve(0.0), eager_parameters = small_rve(0.0);
+  RveMaterialParameters waits = small_rve_papers_rule(), eager_parameters = waits;
   eager_parameters.lazy_open = false;
   RveMaterial lazy(waits), eager(eager_parameters);
   const std::vector<Mat3> start(1, diagonal(-1000, -1000, -1000));
@@ -159,7 +167,7 @@ TEST(RveMaterial, AnRveWithNoContactGivesTheTimeStepTheReferenceWaveSpeed) {
   // At 1 kPa the contacts overlap by about 1e-6 r: an isotropic extension of 1e-4 opens every
   // meso-structure, and the RVE carries no stress and has no tangent.
   for (const auto option : {OpenRveWaveSpeed::at_reference_density, OpenRveWaveSpeed::at_density}) {
-    RveMaterialParameters parameters = small_rve(0.0);
+    RveMaterialParameters parameters = small_rve_papers_rule();
     parameters.open_wave_speed = option;
     RveMaterial m(parameters);
     const double rho0 = m.reference_density();
@@ -202,12 +210,15 @@ TEST(RveMaterial, NonFiniteStrainGivesNonFiniteStressForTheStabilityCheck) {
 TEST(RveMaterial, IndicatorsOfAnIsotropicStateAreAllActiveNoneSliding) {
   RveMaterial m(small_rve(0.0));
   m.initialise(std::vector<Mat3>(1, diagonal(-1000, -1000, -1000)));
-  ASSERT_EQ(m.indicator_names().size(), 3u);
-  std::vector<double> values(3);
+  ASSERT_EQ(m.indicator_names().size(), 4u);
+  EXPECT_EQ(m.indicator_names()[3], "void_ratio");
+  std::vector<double> values(4);
   m.indicators(0, values);
   EXPECT_NEAR(values[0], 1.0, 1e-12);  // active
   EXPECT_DOUBLE_EQ(values[1], 0.0);    // sliding (T/N = 0.04 against tan 25 deg)
   EXPECT_DOUBLE_EQ(values[2], 0.0);    // dry: no bridges
+  // e0 less the confinement's volumetric strain, 1 kPa / K = 1.3e-6 of 1.53.
+  EXPECT_NEAR(values[3], 0.53 - 1.53 * 1e3 / 0.773e9, 1e-8);
 }
 
 TEST(RveMaterial, PhiOfTheProfilesIsMeasuredFromTheVertical) {
@@ -233,11 +244,11 @@ TEST(RveMaterial, TensileInitialStressOfADryRveIsRefused) {
 TEST(RveMaterial, RestoreRefusesStatesWithoutTheBlocksTheCaseWaitsWith) {
   // A state saved with micro.lazy_open_blocks = false has no block waits; a material that has
   // them must not take it as if its blocks held nothing.
-  RveMaterialParameters without = small_rve(0.0);
+  RveMaterialParameters without = small_rve_papers_rule();
   without.micro.lazy_open_blocks = false;
   RveMaterial saved(without);
   saved.initialise(std::vector<Mat3>{diagonal(-500, -500, -500)});
-  RveMaterial waiting(small_rve(0.0));
+  RveMaterial waiting(small_rve_papers_rule());
   ASSERT_TRUE(waiting.model().blocks_wait());
   try {
     waiting.restore({saved.state(0)}, {Mat3::Zero()}, 0, 0);
@@ -246,7 +257,7 @@ TEST(RveMaterial, RestoreRefusesStatesWithoutTheBlocksTheCaseWaitsWith) {
     EXPECT_NE(std::string(e.what()).find("micro.lazy_open_blocks"), std::string::npos) << e.what();
   }
   // The same state with its blocks is taken.
-  RveMaterial again(small_rve(0.0));
+  RveMaterial again(small_rve_papers_rule());
   again.initialise(std::vector<Mat3>{diagonal(-500, -500, -500)});
   EXPECT_NO_THROW(waiting.restore({again.state(0)}, {Mat3::Zero()}, 0, 0));
 }

@@ -96,7 +96,9 @@ TEST(Biaxial, PerHexagonLabelCarriesTheLoadOutOfPlane) {
   // hexagon B in the (n, w) plane, held along y by the plane-strain constraint: at 1 kPa the RVE
   // carries many times the stress ratio of any frictional material while it dilates along x.
   // This is why a plane-strain column stands under that label (README, Collapse results).
+  // Under the paper's rule, where failed meso-structures stay failed.
   ElementTestOptions options = biaxial(1e3, 200, 0.02, 1e-5);
+  options.micro.reactivation = Reactivation::paper;
   const ElementResult paper = run_element_test(options);
   options.micro.label = FailureLabel::per_hexagon;
   const ElementResult per_hexagon = run_element_test(options);

@@ -26,8 +26,16 @@ std::shared_ptr<const OrientationSet> grid(int count) {
   return std::make_shared<const OrientationSet>(OrientationSet::quadrature(count, 3));
 }
 
-MicroParameters without_block_wait() {
+// The free strain and the blocks' waits apply under the paper's rule only: renewed
+// meso-structures are born in contact.
+MicroParameters papers_rule() {
   MicroParameters p;
+  p.reactivation = Reactivation::paper;
+  return p;
+}
+
+MicroParameters without_block_wait() {
+  MicroParameters p = papers_rule();
   p.lazy_open_blocks = false;
   return p;
 }
@@ -68,7 +76,7 @@ bool block_contributes(const RveModel& model, const RveState& state, int b) {
 constexpr double opening_strain = 3e-4;
 
 TEST(BlockWait, APartlyOpenRveHasOpenBlocksAndStillCarriesStress) {
-  const RveModel model(MicroParameters{}, grid(60));
+  const RveModel model(papers_rule(), grid(60));
   const RveModel every(without_block_wait(), grid(60));
   ASSERT_TRUE(model.blocks_wait());
   const RveState state = partly_open(model, every, opening_strain);
@@ -89,7 +97,7 @@ TEST(BlockWait, APartlyOpenRveHasOpenBlocksAndStillCarriesStress) {
 TEST(BlockWait, NoStrainOfTwiceItsBoundClosesAContactOfTheBlock) {
   // Each open block's bound, checked on the update without the wait (every meso-structure
   // advanced): 100 random directions of twice the bound leave the block without contribution.
-  const RveModel waiting(MicroParameters{}, grid(60));
+  const RveModel waiting(papers_rule(), grid(60));
   const RveModel every(without_block_wait(), grid(60));
   std::mt19937 random(11);
   for (const double strain : {2e-4, 3e-4, 1e-3}) {
@@ -109,7 +117,7 @@ TEST(BlockWait, NoStrainOfTwiceItsBoundClosesAContactOfTheBlock) {
 }
 
 TEST(BlockWait, AWaitingBlockIsNotTouchedAndHoldsItsStrain) {
-  const RveModel model(MicroParameters{}, grid(60));
+  const RveModel model(papers_rule(), grid(60));
   const RveModel every(without_block_wait(), grid(60));
   RveState state = partly_open(model, every, opening_strain);
   const RveState before = state;
@@ -151,7 +159,7 @@ TEST(BlockWait, TheStressFollowsTheUpdateWithoutTheWait) {
   // that do not wait see the same strains in the same sub-steps; the waiting ones add no stress,
   // only a volume that lags by their pending strain, and take their strain later in coarser
   // sub-steps.
-  const RveModel waiting(MicroParameters{}, grid(60));
+  const RveModel waiting(papers_rule(), grid(60));
   const RveModel every(without_block_wait(), grid(60));
   RveState a = partly_open(waiting, every, opening_strain);
   RveState b = a;
@@ -185,7 +193,7 @@ TEST(BlockWait, CompressionLoadsTheOpenedRveAtTheSameStep) {
   // A block's bound shrinks with its gap, so a block nearing contact is advanced at every step:
   // the RVE opened along three paths, compressed back along each, carries stress again at the
   // same step as without the wait.
-  const RveModel waiting(MicroParameters{}, grid(60));
+  const RveModel waiting(papers_rule(), grid(60));
   const RveModel every(without_block_wait(), grid(60));
   Eigen::Matrix3d uneven = Eigen::Matrix3d::Zero();
   uneven.diagonal() << 1.0, 0.4, 0.2;
@@ -213,7 +221,7 @@ TEST(BlockWait, CompressionLoadsTheOpenedRveAtTheSameStep) {
 }
 
 TEST(BlockWait, TheRvesFreeStrainIsWhatEveryBlockCanStillTake) {
-  const RveModel model(MicroParameters{}, grid(60));
+  const RveModel model(papers_rule(), grid(60));
   // Fully open: every block has a bound, and the RVE waits while none is exceeded.
   RveState state = model.isotropic_state(1e3);
   for (int k = 0; k < 100; ++k) model.update(state, 1e-5 * Eigen::Matrix3d::Identity());
@@ -243,7 +251,7 @@ TEST(BlockWait, TheRvesFreeStrainIsWhatEveryBlockCanStillTake) {
 
 TEST(BlockWait, AnRveWithNothingOpenIsUpdatedExactlyAsWithoutTheWait) {
   // Before anything opens the blocks run as one, the same call as without the wait.
-  const RveModel waiting(MicroParameters{}, grid(60));
+  const RveModel waiting(papers_rule(), grid(60));
   const RveModel every(without_block_wait(), grid(60));
   RveState a = waiting.isotropic_state(1e4), b = every.isotropic_state(1e4);
   std::mt19937 random(3);
@@ -263,7 +271,7 @@ TEST(BlockWait, OnlyWhereTheRvesOwnWaitApplies) {
   MicroParameters wet;
   wet.water_content = 0.1;
   MicroParameters renew;
-  renew.reactivation = Reactivation::renew_failed;
+  renew.reactivation = Reactivation::renew_at_void_ratio;
   for (const MicroParameters& p : {wet, renew, without_block_wait()}) {
     const RveModel model(p, grid(60));
     EXPECT_FALSE(model.blocks_wait());

@@ -107,7 +107,7 @@ ExtensionRun isotropic_extension(CapillaryBridges bridges) {
           std::max(run.largest_mismatch, std::abs(wet_mean - dry_mean - run.bridge_pressure));
     }
   }
-  EXPECT_EQ(dry_state.active_fraction, 0.0);
+  EXPECT_EQ(dry.stress(dry_state).norm(), 0.0);  // every contact of the dry skeleton opened
   return run;
 }
 

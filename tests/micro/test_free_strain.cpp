@@ -25,6 +25,14 @@ std::shared_ptr<const OrientationSet> grid(int count) {
   return std::make_shared<const OrientationSet>(OrientationSet::quadrature(count, 3));
 }
 
+// The free strain and the blocks' waits apply under the paper's rule only: renewed
+// meso-structures are born in contact.
+MicroParameters papers_rule() {
+  MicroParameters p;
+  p.reactivation = Reactivation::paper;
+  return p;
+}
+
 using testing::random_direction;
 
 // Extension paths from 1 kPa, applied in steps of 1e-5, that leave every meso-structure open:
@@ -47,7 +55,7 @@ RveState opened(const RveModel& model, const Eigen::Matrix3d& direction, double 
 }
 
 TEST(FreeStrain, AnRveThatCarriesStressHasNone) {
-  const RveModel model(MicroParameters{}, grid(60));
+  const RveModel model(papers_rule(), grid(60));
   const RveState state = model.isotropic_state(1e3);
   EXPECT_NEAR(state.active_fraction, 1.0, 1e-12);
   EXPECT_EQ(state.free_strain, 0.0);
@@ -58,12 +66,12 @@ TEST(FreeStrain, AnRveThatCarriesStressHasNone) {
 TEST(FreeStrain, TableOnesBoundIsSixPointOne) {
   // rho = kt / kn = 0.6 and G2 on: D = 6 - 0.8 s^2 + 1.2 s is least at s = -1, 4, and
   // K = 1 + (18 + 2 rho 2) / 4 (rve.cpp).
-  const RveModel model(MicroParameters{}, grid(12));
+  const RveModel model(papers_rule(), grid(12));
   EXPECT_DOUBLE_EQ(model.closure_amplification(), 1.0 + (18.0 + 2.4) / 4.0);
 }
 
 TEST(FreeStrain, NoStrainOfTwiceItsSizeGivesAnOpenedRveStress) {
-  const RveModel model(MicroParameters{}, grid(60));
+  const RveModel model(papers_rule(), grid(60));
   std::mt19937 random(7);
   for (const Eigen::Matrix3d& path : opening_paths()) {
     for (const double strain : {1e-4, 1e-3, 1e-2}) {
@@ -87,7 +95,7 @@ TEST(FreeStrain, ACompressionFiftyTimesLargerClosesContacts) {
   // direction of K, the longest length and the factor 2 make up the difference). Without the
   // blocks' own waits: with them the RVE's free strain is what its blocks have left, after the
   // strain they already hold (test_block_wait.cpp compares the strain that loads it again).
-  MicroParameters whole_rve;
+  MicroParameters whole_rve = papers_rule();
   whole_rve.lazy_open_blocks = false;
   const RveModel model(whole_rve, grid(60));
   for (const Eigen::Matrix3d& path : opening_paths()) {
@@ -112,7 +120,7 @@ TEST(FreeStrain, IsTheReachOfEveryWeightedMesostructure) {
   // padding lanes masked by their zero weight; here it is recomputed one orientation at a time.
   // 60 orientations leave a partly filled last block. Without the blocks' own waits, which take
   // it block by block (test_block_wait.cpp).
-  MicroParameters whole_rve;
+  MicroParameters whole_rve = papers_rule();
   whole_rve.lazy_open_blocks = false;
   const RveModel model(whole_rve, grid(60));
   ASSERT_NE(model.orientations().size() % meso_block, 0);
@@ -141,14 +149,14 @@ TEST(FreeStrain, WetRvesAndRecreatedOrRenewedHexagonsHaveNone) {
   MicroParameters recreate;
   recreate.reactivation = Reactivation::recreate_from_lengths;
   MicroParameters renew;
-  renew.reactivation = Reactivation::renew_failed;
+  renew.reactivation = Reactivation::renew_at_void_ratio;
   for (const MicroParameters& parameters : {wet, recreate, renew}) {
     const RveModel model(parameters, grid(60));
     EXPECT_FALSE(model.has_free_strain_bound());
     const RveState state = opened(model, Eigen::Matrix3d::Identity() / std::sqrt(3.0), 1e-2);
     EXPECT_EQ(state.free_strain, 0.0);
   }
-  EXPECT_TRUE(RveModel(MicroParameters{}, grid(60)).has_free_strain_bound());
+  EXPECT_TRUE(RveModel(papers_rule(), grid(60)).has_free_strain_bound());
 }
 
 TEST(FreeStrain, TheGapIsTheOpeningTheLabelNeedsClosed) {

@@ -62,9 +62,12 @@ void check_hexagon(const RveModel& model, const RveState& s, int m, bool hexagon
 TEST(HexagonBalance, HoldsAfterEveryIncrementOfADeviatoricPath) {
   // With the blocks' wait and without: a waiting block takes its strain later, in sub-steps of up
   // to max_strain_increment (1e-4) instead of the path's 2e-5.
-  MicroParameters every_block;
+  // Under the paper's rule, whose hexagons open and stay open (the blocks' wait needs it).
+  MicroParameters waiting;
+  waiting.reactivation = Reactivation::paper;
+  MicroParameters every_block = waiting;
   every_block.lazy_open_blocks = false;
-  for (const MicroParameters& parameters : {every_block, MicroParameters{}}) {
+  for (const MicroParameters& parameters : {every_block, waiting}) {
     SCOPED_TRACE(parameters.lazy_open_blocks ? "blocks wait" : "every block at every step");
     const RveModel model(
         parameters, std::make_shared<const OrientationSet>(OrientationSet::quadrature(400, 4)));

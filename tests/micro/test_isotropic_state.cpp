@@ -109,7 +109,10 @@ TEST(IsotropicState, KernelAssemblyAgreesWithTheScalarReadOut) {
 }
 
 TEST(IsotropicState, ExtensionOpensEverythingAndRecompressionReactivates) {
-  const RveModel model(MicroParameters{}, grid(120));
+  // The paper's rule: the opened hexagons stay, and close again under the recompression.
+  MicroParameters paper;
+  paper.reactivation = Reactivation::paper;
+  const RveModel model(paper, grid(120));
   RveState state = model.isotropic_state(p0);
   const Eigen::Matrix3d step = 1e-5 * Eigen::Matrix3d::Identity();
   Eigen::Matrix3d stress;
@@ -213,7 +216,7 @@ TEST(Reactivation, BothRulesGiveTheSameTriaxialPeak) {
     }
     return std::array<double, 2>{best, mean_ratio};
   };
-  const auto integrate = peak(Reactivation::integrate_open_geometry);
+  const auto integrate = peak(Reactivation::paper);
   const auto recreate = peak(Reactivation::recreate_from_lengths);
   std::printf(
       "strain path to 10 %%: peak q/p integrate %.4f, recreate %.4f; mean q/p over "

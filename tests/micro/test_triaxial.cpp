@@ -1,7 +1,8 @@
-// Drained triaxial compression at 100 kPa (Table 1 parameters): contractancy then dilatancy, a
-// peak and softening, the lateral stress held by the mixed control, and the peak stress ratio
-// converging with the orientation count. Reference shape: hmodel.md section 11 (an independent
-// prototype of the same algorithm, not published data).
+// Drained triaxial compression at 100 kPa (Table 1 parameters) under the paper's rule (no
+// meso-structure born, micro.reactivation = "paper"): contractancy then dilatancy, a peak and
+// softening, the lateral stress held by the mixed control, and the peak stress ratio converging
+// with the orientation count. Reference shape: an independent prototype of the same algorithm
+// (not published data). The default rule's critical state: test_renewal.cpp.
 
 #include <gtest/gtest.h>
 
@@ -22,6 +23,7 @@ namespace {
 ElementResult triaxial(int orientations, double final_strain, std::uint64_t seed = 1) {
   ElementTestOptions options;
   options.kind = ElementTestKind::triaxial;
+  options.micro.reactivation = Reactivation::paper;
   options.orientations = orientations;
   options.final_strain = final_strain;
   options.seed = seed;
@@ -214,8 +216,10 @@ namespace mesosph::micro {
 namespace {
 
 TEST(ModelOptions, AlternativesOfHmodelAreSwitchableAndBehaveAsReported) {
+  // The label matters where failed meso-structures stay failed: under the paper's rule.
   ElementTestOptions options;
   options.kind = ElementTestKind::triaxial;
+  options.micro.reactivation = Reactivation::paper;
   options.orientations = 1000;
   options.final_strain = 0.04;
   const ElementResult reference = run_element_test(options);
@@ -251,6 +255,7 @@ TEST(DrainedTriaxial, StopsWhereTheRveCanNoLongerHoldTheLateralStress) {
   // (0.079 % with FMA, 0.112 % without), so the bounds are those of the physics.
   ElementTestOptions options;
   options.kind = ElementTestKind::triaxial;
+  options.micro.reactivation = Reactivation::paper;
   options.p0 = 1e3;
   options.orientations = 52;
   options.final_strain = 0.01;

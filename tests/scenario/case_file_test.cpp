@@ -92,9 +92,9 @@ TEST(CaseFile, ReadsTheMultiScaleMaterial) {
   EXPECT_EQ(c.material.rve.orientations, 100);
   EXPECT_DOUBLE_EQ(c.material.rve.micro.water_content, 0.1);
   EXPECT_EQ(c.material.rve.micro.reactivation, micro::Reactivation::recreate_from_lengths);
-  EXPECT_EQ(parse_case(kRve, "rve.toml", {"micro.reactivation=\"renew_failed\""})
+  EXPECT_EQ(parse_case(kRve, "rve.toml", {"micro.reactivation=\"paper\""})
                 .material.rve.micro.reactivation,
-            micro::Reactivation::renew_failed);
+            micro::Reactivation::paper);
   EXPECT_EQ(c.material.rve.open_wave_speed, material::OpenRveWaveSpeed::at_reference_density);
   EXPECT_EQ(parse_case(kRve, "rve.toml", {"micro.open_wave_speed=\"at_density\""})
                 .material.rve.open_wave_speed,

@@ -167,32 +167,40 @@ fs::path scratch(const std::string& name) {
 }
 
 TEST(CheckpointResume, RveCollapseContinuesBitForBitFromSettlingAndFromTheFreeStage) {
-  const CaseConfig config = small_rve_case();
-  const auto base = scratch("rve");
-  const Outcome<2> whole = run<2>(config, base / "whole", {});
-  ASSERT_EQ(whole.result.status, "completed");
-  ASSERT_GT(whole.result.steps, 3000u);
-  // The lazy rules are at work, so their deferred strains are part of what must come back: the
-  // RVEs' and those of their open blocks.
-  EXPECT_GT(whole.deferred_updates, 0u);
-  EXPECT_GT(whole.block_waits, 0u);
+  // Under the default rule, whose RVEs must bring back their void ratio (where meso-structures
+  // are born), and under the paper's, whose stress-free RVEs and open blocks wait for contact.
+  for (const bool papers_rule : {false, true}) {
+    SCOPED_TRACE(papers_rule ? "paper" : "renew_at_void_ratio");
+    const CaseConfig config =
+        papers_rule ? small_rve_case({"micro.reactivation=\"paper\""}) : small_rve_case();
+    const auto base = scratch("rve");
+    const Outcome<2> whole = run<2>(config, base / "whole", {});
+    ASSERT_EQ(whole.result.status, "completed");
+    ASSERT_GT(whole.result.steps, 3000u);
+    // The lazy rules are at work, so their deferred strains are part of what must come back:
+    // the RVEs' and, under the paper's rule, those of their open blocks.
+    EXPECT_GT(whole.deferred_updates, 0u);
+    if (papers_rule) {
+      EXPECT_GT(whole.block_waits, 0u);
+    }
 
-  // Step 320 is inside the settling stage, 2560 well after the release.
-  ASSERT_GT(whole.result.settling_steps, 320u);
-  ASSERT_LT(whole.result.settling_steps, 2560u);
-  for (std::uint64_t stop_at : {320u, 2560u}) {
-    SCOPED_TRACE(stop_at);
-    const auto dir = base / std::to_string(stop_at);
-    const Outcome<2> first = run<2>(config, dir, {0.0, stop_at, nullptr});
-    ASSERT_TRUE(first.result.interrupted);
-    ASSERT_EQ(first.checkpoints, 1);
-    EXPECT_EQ(first.result.steps, stop_at);
-    EXPECT_EQ(decode_loop_state(first.last.at("run_loop"), "test").stage,
-              stop_at < whole.result.settling_steps ? RunStage::settling : RunStage::released);
-    const Outcome<2> second = run<2>(config, dir, {0.0, 0, &first.last});
-    expect_same_end(whole, second);
+    // Step 320 is inside the settling stage, 2560 well after the release.
+    ASSERT_GT(whole.result.settling_steps, 320u);
+    ASSERT_LT(whole.result.settling_steps, 2560u);
+    for (std::uint64_t stop_at : {320u, 2560u}) {
+      SCOPED_TRACE(stop_at);
+      const auto dir = base / std::to_string(stop_at);
+      const Outcome<2> first = run<2>(config, dir, {0.0, stop_at, nullptr});
+      ASSERT_TRUE(first.result.interrupted);
+      ASSERT_EQ(first.checkpoints, 1);
+      EXPECT_EQ(first.result.steps, stop_at);
+      EXPECT_EQ(decode_loop_state(first.last.at("run_loop"), "test").stage,
+                stop_at < whole.result.settling_steps ? RunStage::settling : RunStage::released);
+      const Outcome<2> second = run<2>(config, dir, {0.0, 0, &first.last});
+      expect_same_end(whole, second);
+    }
+    fs::remove_all(base);
   }
-  fs::remove_all(base);
 }
 
 TEST(CheckpointResume, TakingCheckpointsDoesNotChangeTheRun) {
@@ -308,59 +316,6 @@ TEST(CheckpointResume, RefusesTheStateOfAnotherScene) {
   } catch (const CheckpointError& e) {
     EXPECT_NE(std::string(e.what()).find("meso-structures per RVE"), std::string::npos) << e.what();
   }
-  fs::remove_all(base);
-}
-
-TEST(CheckpointResume, AFormatFourMaterialTakesUpItsBlocksWithNothingPending) {
-  // Format 4 had no block waits. Its RVEs come back with the blocks the case waits with, set from
-  // their fields: the same bounds as the run's own, nothing pending, and the counters at zero.
-  const auto base = scratch("format4");
-  const CaseConfig config = small_rve_case();
-  const Outcome<2> whole = run<2>(config, base / "a", {});
-  auto saved = build_scene<2>(config);
-  restore_material(*saved.scene.material, whole.material, "a.ckpt");
-  const auto& rve = dynamic_cast<const material::RveMaterial&>(*saved.scene.material);
-  ASSERT_GT(rve.block_waits(), 0u);
-  // The section as format 4 wrote it.
-  BinaryWriter w;
-  w.u8(1);  // a 3d-h material
-  w.u64(rve.particles());
-  w.u32(static_cast<std::uint32_t>(rve.model().orientations().size()));
-  for (std::size_t i = 0; i < rve.particles(); ++i) {
-    const micro::RveState& s = rve.state(i);
-    w.u32(static_cast<std::uint32_t>(s.count));
-    w.u32(static_cast<std::uint32_t>(s.stride));
-    w.numbers(s.fields);
-    for (double v : s.stress_compression) w.f64(v);
-    w.f64(s.mean_volume);
-    w.f64(s.active_fraction);
-  }
-  w.matrices(rve.pending_strains());
-  w.u64(rve.updates());
-  w.u64(rve.deferred_updates());
-  auto old = build_scene<2>(config);
-  restore_material(*old.scene.material, w.take(), "old.ckpt", 4);
-  const auto& taken = dynamic_cast<const material::RveMaterial&>(*old.scene.material);
-  EXPECT_EQ(taken.updates(), rve.updates());
-  EXPECT_EQ(taken.block_waits(), 0u);
-  int open_blocks = 0;
-  for (std::size_t i = 0; i < rve.particles(); ++i) {
-    const micro::RveState &a = rve.state(i), &b = taken.state(i);
-    ASSERT_EQ(a.fields, b.fields);
-    ASSERT_EQ(a.blocks.size(), b.blocks.size());
-    EXPECT_EQ(b.open_blocks, a.open_blocks);
-    for (std::size_t k = 0; k < a.blocks.size(); ++k) {
-      // A waiting block's fields are those its bound was taken from.
-      EXPECT_EQ(b.blocks[k].free_strain, a.blocks[k].free_strain) << i << " " << k;
-      // The volume of a block that may wait (the only one it is read for).
-      if (a.blocks[k].free_strain > 0.0) {
-        EXPECT_NEAR(b.blocks[k].volume, a.blocks[k].volume, 1e-12 * a.blocks[k].volume);
-      }
-      for (double x : b.blocks[k].pending) EXPECT_EQ(x, 0.0);
-      open_blocks += a.blocks[k].free_strain > 0.0 ? 1 : 0;
-    }
-  }
-  EXPECT_GT(open_blocks, 0);
   fs::remove_all(base);
 }
 

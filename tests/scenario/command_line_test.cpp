@@ -136,12 +136,12 @@ TEST(CommandLine, ElementTakesTheReactivationRuleByItsCaseFileName) {
   const auto out = scratch("element_renew");
   const auto log = std::filesystem::temp_directory_path() / "mesosph_cli_element.log";
   ASSERT_EQ(run_mesosph("element triaxial --p0 1000 --orientations 50 --strain 0.002 "
-                        "--reactivation renew_failed --out " +
+                        "--reactivation renew_at_void_ratio --out " +
                             out.string(),
                         log),
             0)
       << read_text(log);
-  EXPECT_NE(read_text(out / "summary.json").find("\"reactivation\": \"renew_failed\""),
+  EXPECT_NE(read_text(out / "summary.json").find("\"reactivation\": \"renew_at_void_ratio\""),
             std::string::npos);
   std::filesystem::remove_all(out);
   const auto bad = scratch("element_bad");
@@ -181,13 +181,14 @@ TEST(CommandLine, ElementBiaxialTakesTheFailureLabelByItsCaseFileName) {
 }
 
 TEST(CommandLine, ElementStopsWithExitThreeWhenTheLateralStressIsLost) {
-  // 52 meso-structures at 1 kPa all open near 0.1 % strain: exit 3, the message and summary.json
-  // say where, and element.csv ends at the last step that held the lateral stress.
+  // Under the paper's rule 52 meso-structures at 1 kPa all open near 0.1 % strain: exit 3, the
+  // message and summary.json say where, and element.csv ends at the last step that held the lateral
+  // stress.
   const auto out = scratch("element_lost");
   const auto log = std::filesystem::temp_directory_path() / "mesosph_cli_element_lost.log";
   const auto err = std::filesystem::temp_directory_path() / "mesosph_cli_element_lost.err";
   EXPECT_EQ(run_mesosph("element triaxial --p0 1000 --orientations 52 --step 1e-5 --strain 0.01 "
-                        "--out " +
+                        "--reactivation paper --out " +
                             out.string(),
                         log, err),
             3);

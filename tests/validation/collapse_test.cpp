@@ -1,7 +1,8 @@
 // The multi-scale collapse end to end, coarse: cell500 in plane strain (10 mm lattice, 100
 // particles) with 24 orientations per RVE. It guards the coupling (geostatic confinement, gate,
-// Coulomb floor, RVE stress in the momentum balance) against regressions; the paper-scale
-// comparison with Lube 2005 is `mesosph run cases/collapse/...` (README, "Collapse results").
+// Coulomb floor, RVE stress in the momentum balance) and the physics of the meso-structures'
+// rule; the paper-scale comparison with Lube 2005 is `mesosph run cases/collapse/...`
+// (docs/critical-state.md).
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -48,41 +49,41 @@ auto coarse_collapse(std::vector<std::string> overrides) {
   return out;
 }
 
-TEST(MultiscaleCollapse, CoarsePlaneStrainColumnRunsOutWithinStoredBounds) {
-  const auto out = coarse_collapse({});
-  ASSERT_FALSE(out.rows.empty());
-  const auto& last = out.rows.back();
-  // Stored bounds, measured here: [L] = 1.595, [H] = 0.989 on an AVX-512 machine; 1.541 on an
-  // AVX2 one, and 1.741 there with stress-free RVEs waiting for contact (micro.lazy_open, the
-  // default). With so few orientations the run-out depends on the quadrature itself: the same
-  // case gave [L] = 1.344 with the set's polar axis along z instead of y, and 1.796 with 50
-  // orientations; the bounds span that spread.
-  // (Lube 2005 gives [L] = 1.2 and [H] = 1.0 at a = 1.)
-  EXPECT_GT(last.L_norm, 1.3);
-  EXPECT_LT(last.L_norm, 2.1);
-  EXPECT_GT(last.H_norm, 0.93);
-  EXPECT_LE(last.H_norm, 1.0 + 0.5 * 0.01 / 0.1);
-  // In the flow almost every meso-structure opens (see the README): the guard of that finding.
-  EXPECT_LT(last.active_fraction, 0.2);
+// The share of particles that carry no stress at all: RVEs with no meso-structure in contact.
+template <int Dim>
+double stress_free_share(const sph::ParticleSet<Dim>& particles) {
+  std::size_t free = 0;
+  for (std::size_t i = 0; i < particles.size(); ++i) free += particles.stress[i].norm() == 0.0;
+  return static_cast<double>(free) / static_cast<double>(particles.size());
 }
 
-TEST(MultiscaleCollapse, RenewedMesostructuresKeepAStaticCoreAndShortenTheRunOut) {
-  // micro.reactivation = "renew_failed" (README, "Collapse results"): failed meso-structures
-  // come back as virgin ones, so the column stays frictional where it fails.
-  const auto out = coarse_collapse({"micro.reactivation=\"renew_failed\""});
-  ASSERT_FALSE(out.rows.empty());
-  const auto& last = out.rows.back();
-  // Stored bounds, measured here: [L] = 1.239, [H] = 0.999, against 1.595 with the paper's rule
-  // (the test above). The back keeps its full height: a static core stays behind the wedge that
-  // fails, where the paper's rule lets the whole column creep.
-  EXPECT_GT(last.L_norm, 1.0);
-  EXPECT_LT(last.L_norm, 1.45);
+TEST(MultiscaleCollapse, MesostructuresBornAtTheVoidRatioKeepTheDepositInContact) {
+  // The default rule against the paper's, on the same coarse column. Under the paper's rule the
+  // meso-structures that open in the flow stay open, and much of the deposit ends with no stress
+  // at all; born again at their RVE's void ratio they carry the deposit's weight, and the
+  // column keeps a static core whose back stands at its full height (Lube 2005: [H] = 1 for
+  // a <= 1.15). The deposit's front (99 % of the mass) lies behind the farthest particle.
+  const auto renewed = coarse_collapse({});
+  const auto paper = coarse_collapse({"micro.reactivation=\"paper\""});
+  ASSERT_FALSE(renewed.rows.empty());
+  ASSERT_FALSE(paper.rows.empty());
+  const auto& last = renewed.rows.back();
+  const double free_renewed = stress_free_share(renewed.particles);
+  const double free_paper = stress_free_share(paper.particles);
+  std::printf(
+      "stress-free particles at [t] = 6.2: %.2f renewed, %.2f paper's rule; renewed [L] %.3f "
+      "(deposit front %.3f), [H] %.4f; paper's rule [L] %.3f (%.3f)\n",
+      free_renewed, free_paper, last.L_norm, last.L_bulk_norm, last.H_norm,
+      paper.rows.back().L_norm, paper.rows.back().L_bulk_norm);
+  EXPECT_LT(free_renewed, 0.5 * free_paper);
   EXPECT_GT(last.H_norm, 0.99);
+  EXPECT_LE(last.L_bulk_norm, last.L_norm);
+  EXPECT_GT(last.L_bulk_norm, 0.5);  // the column did collapse
 }
 
 TEST(MultiscaleCollapse, StressFreeRvesThatWaitForContactSkipUpdatesNotPhysics) {
-  // micro.lazy_open (README, "The multi-scale coupling"): the coarse column to [t] = 3, where the
-  // flow is under way and most RVEs are open, with the rule and without it.
+  // micro.lazy_open: the coarse column to [t] = 3 under the paper's rule, where the flow is under
+  // way and most RVEs are open, with the lazy rule and without it.
   omp_set_num_threads(1);
   struct Run {
     double L_norm = 0.0, H_norm = 0.0, deferred_share = 0.0;
@@ -92,6 +93,7 @@ TEST(MultiscaleCollapse, StressFreeRvesThatWaitForContactSkipUpdatesNotPhysics) 
     const auto config = scenario::read_case_file(
         std::filesystem::path(MESOSPH_CASES_DIR) / "collapse/cell500-plane-strain.toml",
         {"micro.orientations=24", "output.particles=false", "case.end_time=0.3",
+         "micro.reactivation=\"paper\"",
          std::string("micro.lazy_open=") + (lazy_open ? "true" : "false")});
     auto built = scenario::build_scene<2>(config);
     sph::Simulation<2> sim(built.scene);

@@ -118,13 +118,14 @@ TEST(BenchAccuracy, QuickSweepConvergesAndIsPlotted) {
   fs::remove_all(dir);
 }
 
-// Without artificial viscosity the opened column's particles fly apart (README, "The flow is
-// then held by the artificial viscosity"): the run is a row with its status and blank numbers.
+// Under the paper's rule and without artificial viscosity the opened column's particles fly
+// apart: the run is a row with its status and blank numbers.
 TEST(BenchAccuracy, UnstableRunIsARowWithItsStatusAndNoNumbers) {
   const fs::path dir = scratch("unstable");
   const Outcome run = mesosph(
       "bench accuracy --quick --threads 1 --tests collapse --end-time 3"
-      " --set sph.viscosity_alpha=0 --sweep collapse.orientations=12 --sweep collapse.spacing="
+      " --set sph.viscosity_alpha=0 --set micro.reactivation='\"paper\"'"
+      " --sweep collapse.orientations=12 --sweep collapse.spacing="
       " --sweep collapse.cfl= --sweep collapse.max_strain_increment="
       " --sweep collapse.lazy_tolerance= --out " +
           dir.string(),
