@@ -1,4 +1,5 @@
-// Figure 17: the normalised spreading length [L] against the normalised time [t] of each run,
+// Figure 17: the normalised spreading length [L] against the normalised time [t] of each run, at
+// the deposit's front (solid: 99 % of the mass behind it) and at the farthest particle (dashed),
 // with the boundaries of the collapse's four phases (paper Sec. 3.3) dotted at [t] = 1, 2, 3.
 #include <algorithm>
 #include <utility>
@@ -13,26 +14,32 @@ namespace mesosph::viz {
 
 FigureSummary write_spreading_figure(const FigureRequest& request) {
   std::vector<std::string> cases;
-  std::vector<LineSeries> runs;
+  std::vector<LineSeries> runs, farthest;
   double t_max = 3.5, l_max = 0.0;
   for (const auto& dir : request.dirs) {
     cases.push_back(read_scene_file(dir / "scene.json").case_name);
     const CsvTable series = CsvTable::read(dir / "series.csv");
     const std::size_t t = series.column("t_norm"), l = series.column("L_norm");
-    LineSeries line;
+    const std::size_t bulk = series.column("L_bulk_norm");
+    LineSeries line, ahead;
     for (std::size_t row = 0; row < series.rows(); ++row) {
       line.x.push_back(series.number(row, t));
-      line.y.push_back(series.number(row, l));
+      line.y.push_back(series.number(row, bulk));
+      ahead.x.push_back(line.x.back());
+      ahead.y.push_back(series.number(row, l));
       t_max = std::max(t_max, line.x.back());
-      l_max = std::max(l_max, line.y.back());
+      l_max = std::max(l_max, ahead.y.back());
     }
     if (line.x.empty()) throw InputError(series.file(), "has no rows");
     runs.push_back(std::move(line));
+    farthest.push_back(std::move(ahead));
   }
   const std::vector<std::string> labels = run_labels(cases, request.dirs);
 
   ChartPanel panel;
-  panel.title = "Spreading of the columns; dotted: [t] = 1, 2, 3 between the four phases";
+  panel.title =
+      "Spreading of the columns: deposit front (solid), farthest particle (dashed); dotted: "
+      "[t] = 1, 2, 3 between the four phases";
   panel.x_label = "[t] = t / \u221a(Hi / g) (-)";
   panel.y_label = "[L] = (L - Li) / Li (-)";
   const double top = l_max > 0.0 ? 1.1 * l_max : 1.0;
@@ -45,7 +52,11 @@ FigureSummary write_spreading_figure(const FigureRequest& request) {
   for (std::size_t i = 0; i < runs.size(); ++i) {
     runs[i].label = labels[i];
     runs[i].rgb = curve_colour(i, runs.size());
+    farthest[i].rgb = runs[i].rgb;
+    farthest[i].style = SeriesStyle::Dashed;
+    farthest[i].in_legend = false;
     panel.series.push_back(std::move(runs[i]));
+    panel.series.push_back(std::move(farthest[i]));
   }
 
   const ChartLayout layout{request.width > 0 ? request.width : 1200,

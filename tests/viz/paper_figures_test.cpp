@@ -34,21 +34,27 @@ Colour colour(const std::array<unsigned char, 3>& rgb) {
   return {rgb[0], rgb[1], rgb[2]};
 }
 
+// The deposit's front at 3/4 of the farthest particle's [L].
+constexpr double kFrontShare = 0.75;
+
 void write_summary(const fs::path& dir, const std::string& name, double l_norm, double h_norm) {
   std::ofstream out(dir / "summary.json");
   out << "{\n  \"case\": \"" << name << "\",\n  \"dimension\": 2,\n  \"particles\": 256,\n"
-      << "  \"L_norm\": " << l_norm << ",\n  \"H_norm\": " << h_norm << ",\n"
+      << "  \"L_norm\": " << l_norm << ",\n  \"L_bulk_norm\": " << kFrontShare * l_norm
+      << ",\n  \"H_norm\": " << h_norm << ",\n"
       << "  \"time_to_rest_s\": -1,\n  \"timings\": {\"interactions_s\": 1.5}\n}\n";
 }
 
-// series.csv with mesosph's header; [L] = slope * [t].
+// series.csv with mesosph's header; [L] = slope * [t] at the farthest particle, kFrontShare of
+// it at the deposit's front.
 void write_series(const fs::path& dir, double slope) {
   std::ofstream out(dir / "series.csv");
-  out << "t,t_norm,front_x,height,L_norm,H_norm,kinetic_energy,active_fraction,step,dt\n";
+  out << "t,t_norm,front_x,height,L_norm,H_norm,kinetic_energy,active_fraction,step,dt,"
+         "closest_pair,bulk_front_x,L_bulk_norm\n";
   for (int k = 0; k <= 50; ++k) {
     const double t_norm = 0.1 * k;
     out << 0.01 * k << ',' << t_norm << ",0.1,0.1," << slope * t_norm << ",1,0,1," << k
-        << ",1e-6\n";
+        << ",1e-6,1,0.1," << kFrontShare * slope * t_norm << "\n";
   }
 }
 
@@ -123,12 +129,15 @@ TEST(PaperFigures, AspectRatioPutsRunsAndLubeLawsWhereTheirValuesAre) {
   EXPECT_EQ(image.width, 1600);
   EXPECT_EQ(image.height, 700);
 
-  const Colour red{214, 39, 40}, black{0, 0, 0};
+  const Colour red{214, 39, 40}, pale{240, 160, 160}, black{0, 0, 0};
   const ChartPlotArea& l = s.plot_areas[0];
   const ChartPlotArea& h = s.plot_areas[1];
   EXPECT_LT(l.right, h.left) << "panels side by side";
-  EXPECT_TRUE(colour_near(image, l.to_pixel(1.0, 2.0), red));
-  EXPECT_TRUE(colour_near(image, l.to_pixel(0.5, 0.8), red));
+  // [L] at the deposit's front in red, the farthest particle's pale.
+  EXPECT_TRUE(colour_near(image, l.to_pixel(1.0, kFrontShare * 2.0), red));
+  EXPECT_TRUE(colour_near(image, l.to_pixel(0.5, kFrontShare * 0.8), red));
+  EXPECT_TRUE(colour_near(image, l.to_pixel(1.0, 2.0), pale));
+  EXPECT_FALSE(colour_near(image, l.to_pixel(1.0, 2.0), red, 2));
   EXPECT_TRUE(colour_near(image, h.to_pixel(1.0, 0.9), red));
   EXPECT_TRUE(colour_near(image, h.to_pixel(0.5, 0.45), red));
   EXPECT_FALSE(colour_near(image, l.to_pixel(1.0, 0.9), red, 2)) << "no [H] point in the [L] panel";
@@ -156,9 +165,15 @@ TEST(PaperFigures, SpreadingDrawsEachRunAndThePhaseLines) {
   const FigureSummary s = write_paper_figure(request_for(17, {one, two}, out));
   const PngImage image = read_png(out);
   const ChartPlotArea& area = s.plot_areas.at(0);
-  // The runs' lines: [L] = 0.4 [t] and 0.2 [t].
-  EXPECT_TRUE(colour_near(image, area.to_pixel(4.0, 1.6), colour(curve_colour(0, 2))));
-  EXPECT_TRUE(colour_near(image, area.to_pixel(4.0, 0.8), colour(curve_colour(1, 2))));
+  // The runs' lines: [L] = 0.4 [t] and 0.2 [t] at the farthest particle (dashed), 3/4 of that at
+  // the deposit's front (solid).
+  EXPECT_TRUE(colour_near(image, area.to_pixel(4.0, 0.75 * 1.6), colour(curve_colour(0, 2))));
+  EXPECT_TRUE(colour_near(image, area.to_pixel(4.0, 0.75 * 0.8), colour(curve_colour(1, 2))));
+  int dashed = 0;  // pixels of the first run's colour along its dashed line
+  for (double t = 3.0; t < 4.5; t += 0.05)
+    dashed += colour_near(image, area.to_pixel(t, 0.4 * t), colour(curve_colour(0, 2)), 1);
+  EXPECT_GT(dashed, 5);
+  EXPECT_LT(dashed, 30);
   // Dotted lines at [t] = 1, 2, 3 from bottom to top: grey on a good part of their column.
   const int bottom = static_cast<int>(area.bottom) + 2, top = static_cast<int>(area.top) - 2;
   const int height = top - bottom;

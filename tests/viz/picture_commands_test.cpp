@@ -119,8 +119,9 @@ TEST(PictureCommands, FigureWritesTheFileOrExitsTwoNamingTheInput) {
   EXPECT_FALSE(fs::exists(out));
 
   std::ofstream(run.dir / "series.csv")
-      << "t,t_norm,front_x,height,L_norm,H_norm,kinetic_energy,active_fraction,step,dt\n"
-      << "0,0,0.1,0.1,0,1,0,1,0,1e-6\n0.1,1,0.15,0.09,0.5,0.9,0,1,10,1e-6\n";
+      << "t,t_norm,front_x,height,L_norm,H_norm,kinetic_energy,active_fraction,step,dt,"
+         "closest_pair,bulk_front_x,L_bulk_norm\n"
+      << "0,0,0.1,0.1,0,1,0,1,0,1e-6,1,0.1,0\n0.1,1,0.15,0.09,0.5,0.9,0,1,10,1e-6,1,0.14,0.4\n";
   outcome =
       mesosph("figure 17 --from " + run.dir.string() + " --out " + out.string() + " --size 600x400",
               run.dir);
