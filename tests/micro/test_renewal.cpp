@@ -8,11 +8,14 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "solver/micro/element_test.hpp"
 #include "solver/micro/mesostructure.hpp"
+#include "solver/micro/mixed_control.hpp"
 #include "solver/micro/parameters.hpp"
 #include "solver/micro/rve.hpp"
 
@@ -186,6 +189,38 @@ TEST(Renewal, DenseAndLoosePackingsMeetAtOneCriticalState) {
   const double rate_dense = rate_at(dense, 0.53, 0.85), rate_loose = rate_at(loose, 0.70, 0.85);
   EXPECT_GT(rate_loose, 0.1);
   EXPECT_NEAR(rate_dense, rate_loose, 0.15 * rate_loose);
+}
+
+TEST(Renewal, EveryMesostructureIsRenewedWithinTheFirstPerCents) {
+  // Drained triaxial compression at 100 kPa from e0 = 0.53 to 5 %: by then every meso-structure
+  // has failed and been born again, so their opening angles all lie near the birth angle of the
+  // RVE's current void ratio (docs/critical-state.md, "Renewal is fast").
+  auto set = std::make_shared<const OrientationSet>(OrientationSet::quadrature(500, 1));
+  const RveModel model(MicroParameters{}, set);
+  RveState state = model.isotropic_state(1e5);
+  MixedControl control;
+  control.tolerance = 1e-3 * 1e5;
+  control.stress_controlled = {true, true, false, false, false, false};
+  control.max_unknown_step = 1e-3;
+  std::array<double, 6> target{};
+  target[0] = target[1] = -1e5;
+  std::array<double, 6> guess = {0.3e-4, 0.3e-4, -1e-4, 0, 0, 0};
+  MixedController controller(control);
+  for (int i = 0; i < 500; ++i)
+    guess = controller.step(model, state, guess, target).strain_increment;
+  const double birth = opening_angle_of_void_ratio(model.void_ratio(state));
+  double farthest = 0.0;
+  for (const MesoProbe& p : model.probe(state)) {
+    farthest = std::max(farthest, std::abs(p.alpha_a - birth));
+    farthest = std::max(farthest, std::abs(p.alpha_b - birth));
+  }
+  std::printf("e = %.3f at 5 %%: birth angle %.2f deg, farthest opening angle %.2f deg away\n",
+              model.void_ratio(state), birth * 180.0 / std::numbers::pi,
+              farthest * 180.0 / std::numbers::pi);
+  EXPECT_GT(model.void_ratio(state), 0.6);  // dilated from 0.53
+  // A meso-structure that had lived since the start would still be near alpha0 = 48.1 deg, 2.3 deg
+  // from the birth angle at e = 0.617; every one is within 1.2 deg of it.
+  EXPECT_LT(farthest, 2.0 * std::numbers::pi / 180.0);
 }
 
 TEST(Renewal, AKilopascalRepeatsOneHundredWithStrainsDividedByAHundred) {
