@@ -37,9 +37,7 @@ FigureSummary write_spreading_figure(const FigureRequest& request) {
   const std::vector<std::string> labels = run_labels(cases, request.dirs);
 
   ChartPanel panel;
-  panel.title =
-      "Spreading of the columns: deposit front (solid), farthest particle (dashed); dotted: "
-      "[t] = 1, 2, 3 between the four phases";
+  panel.title = "Deposit front (solid), farthest particle (dashed); dotted: [t] = 1, 2, 3";
   panel.x_label = "[t] = t / \u221a(Hi / g) (-)";
   panel.y_label = "[L] = (L - Li) / Li (-)";
   const double top = l_max > 0.0 ? 1.1 * l_max : 1.0;

@@ -75,8 +75,10 @@ TEST(BenchAccuracy, QuickSweepConvergesAndIsPlotted) {
   EXPECT_EQ(per_sweep["collapse.lazy_tolerance"], 2);
 
   // Element test, orientations 200 < 1000 < 5000: the q/p curve's error shrinks (its peak alone
-  // does not converge monotonically: the quadrature's nodes move with the count), the run time
-  // grows.
+  // does not converge monotonically: the quadrature's nodes move with the count), the work grows
+  // (meso-structure updates, mixed-control trials included), and the run time from the coarsest
+  // to the finest. Between neighbours the wall times can be within a few per cent: the fewer the
+  // meso-structures, the more trials the control needs where renewals make the stress jump.
   std::vector<const Row*> orientations;
   for (const Row& row : rows)
     if (row.at("test") == "element" && row.at("parameter") == "orientations")
@@ -88,8 +90,10 @@ TEST(BenchAccuracy, QuickSweepConvergesAndIsPlotted) {
     ASSERT_LT(number(coarse, "value"), number(fine, "value"));
     EXPECT_LT(number(coarse, "mesostructures"), number(fine, "mesostructures"));
     EXPECT_LE(number(fine, "err_curve"), number(coarse, "err_curve") + 1e-12);
-    EXPECT_GT(number(fine, "wall_time_s"), number(coarse, "wall_time_s"));
+    EXPECT_GT(number(fine, "rve_updates") * number(fine, "mesostructures"),
+              number(coarse, "rve_updates") * number(coarse, "mesostructures"));
   }
+  EXPECT_GT(number(*orientations[2], "wall_time_s"), 2.0 * number(*orientations[0], "wall_time_s"));
   // The coarsest is measurably off: the errors are not all round-off.
   EXPECT_GT(number(*orientations[0], "err_curve"), 0.05);
 
