@@ -4,10 +4,11 @@
 // change any result; it only lets the compiler evaluate both arms. It is also compiled with
 // -fschedule-insns -fsched-pressure, which interleaves the two hexagons' dependency chains.
 
+#include "solver/micro/mesostructure.hpp"
+
 #include <algorithm>
 #include <limits>
 
-#include "solver/micro/mesostructure.hpp"
 #include "solver/micro/rve.hpp"
 
 namespace mesosph::micro {

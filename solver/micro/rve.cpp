@@ -36,6 +36,12 @@ double tensor_norm(const std::array<double, 6>& v) {
                    2.0 * (v[3] * v[3] + v[4] * v[4] + v[5] * v[5]));
 }
 
+// The natural volumetric strain's increment (tension-positive) of a compression-positive strain
+// increment: minus its trace.
+double volumetric_increment(const std::array<double, 6>& strain_compression) {
+  return -(strain_compression[0] + strain_compression[1] + strain_compression[2]);
+}
+
 bool is_zero(const std::array<double, 6>& v) {
   return v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0 && v[3] == 0.0 && v[4] == 0.0 && v[5] == 0.0;
 }
@@ -320,9 +326,7 @@ const MesoConstants& RveModel::constants_at(double volumetric_strain,
 
 void RveModel::substeps(RveState& state, const std::array<double, 6>& strain_compression,
                         int count) const {
-  // Compression-positive strain: its trace is minus the volumetric strain's increment.
-  const double volumetric_step =
-      -(strain_compression[0] + strain_compression[1] + strain_compression[2]);
+  const double volumetric_step = volumetric_increment(strain_compression);
   MesoConstants scratch;
   const MesoConstants& constants =
       constants_at(state.volumetric_strain + count * volumetric_step, scratch);
@@ -411,6 +415,7 @@ void RveModel::update_blocks(RveState& state, const std::array<double, 6>& strai
       return;
     }
     advance(0, blocks, strain_compression, true);
+    state.volumetric_strain += volumetric_increment(strain_compression);
     int open = 0;
     for (int b = 0; b < blocks; ++b)
       if (block_sums[static_cast<std::size_t>(b)].active == 0.0 && block(b).free_strain > 0.0)
@@ -449,6 +454,8 @@ void RveModel::update_blocks(RveState& state, const std::array<double, 6>& strai
     ++advanced, ++b;
   }
   state.open_blocks = count_open_blocks(state.blocks);
+  // The RVE takes the whole increment, whichever of its blocks wait.
+  state.volumetric_strain += volumetric_increment(strain_compression);
   finish(state, total);
   if (counts) *counts = {advanced, waited};
 }

@@ -44,17 +44,30 @@ int open_everything(const RveModel& model, RveState& state, double step = 1e-6) 
 }
 
 TEST(Renewal, TheVoidRatioFollowsTheVolumetricStrain) {
-  const RveModel model(MicroParameters{}, grid(60));
-  RveState state = model.isotropic_state(1e5);
-  // Isotropic confinement to 100 kPa: eps_v = -p0 / K = -1.29e-4 (docs/hmodel.md).
-  EXPECT_NEAR(state.volumetric_strain, -1e5 / 0.773e9, 0.01 * 1e5 / 0.773e9);
-  const double before = state.volumetric_strain;
-  Eigen::Matrix3d step = Eigen::Matrix3d::Zero();
-  step(0, 0) = 2e-4, step(1, 1) = 1e-4, step(2, 2) = -1.5e-4, step(0, 2) = step(2, 0) = 3e-4;
-  for (int i = 0; i < 100; ++i) model.update(state, step);
-  // The trace of each increment, summed: ln(V / V0) for a strain-rate path.
-  EXPECT_NEAR(state.volumetric_strain - before, 100 * 1.5e-4, 1e-15);
-  EXPECT_NEAR(model.void_ratio(state), 1.53 * std::exp(state.volumetric_strain) - 1.0, 1e-15);
+  // Under either rule: under the paper's the extension opens the RVE and its blocks of
+  // meso-structures wait, but the RVE takes the whole increment.
+  for (const Reactivation rule : {Reactivation::renew_at_void_ratio, Reactivation::paper}) {
+    SCOPED_TRACE(to_string(rule));
+    const RveModel model(with(rule), grid(60));
+    RveState state = model.isotropic_state(1e5);
+    // Isotropic confinement to 100 kPa: eps_v = -p0 / K = -1.29e-4.
+    EXPECT_NEAR(state.volumetric_strain, -1e5 / 0.773e9, 0.01 * 1e5 / 0.773e9);
+    const double before = state.volumetric_strain;
+    Eigen::Matrix3d step = Eigen::Matrix3d::Zero();
+    step(0, 0) = 2e-4, step(1, 1) = 1e-4, step(2, 2) = -1.5e-4, step(0, 2) = step(2, 0) = 3e-4;
+    RveModel::BlockCounts counts;
+    int waited = 0;
+    for (int i = 0; i < 100; ++i) {
+      model.update(state, step, &counts);
+      waited += counts.waited;
+    }
+    if (rule == Reactivation::paper) {
+      EXPECT_GT(waited, 0);
+    }
+    // The trace of each increment, summed: ln(V / V0) for a strain-rate path.
+    EXPECT_NEAR(state.volumetric_strain - before, 100 * 1.5e-4, 1e-15);
+    EXPECT_NEAR(model.void_ratio(state), 1.53 * std::exp(state.volumetric_strain) - 1.0, 1e-15);
+  }
 }
 
 TEST(Renewal, AFailedMesostructureIsBornTouchingAtTheVoidRatio) {
