@@ -3,11 +3,12 @@
 #
 #   scripts/media.sh RUN [FIG16_RUN...]
 #
-#   RUN          a finished multi-scale run (with meso/), e.g. /work/runs/a1.0-plane-strain: gives
+#   RUN          a finished multi-scale run (with meso/), e.g. out/main: gives
 #                media/frame.png (velocity at t = 0.2 s), media/polar.png (its sigma_n polar
 #                panels) and media/collapse.mp4 (960x540, the whole run)
-#   FIG16_RUN    more finished runs (other aspect ratios, cell sizes) for media/fig16.png, which
-#                always shows RUN; directories without summary.json (unfinished runs) are skipped
+#   FIG16_RUN    more finished runs (other aspect ratios, cell sizes) for media/fig16.png and
+#                media/fig17.png, which always show RUN; directories without summary.json
+#                (unfinished runs) are skipped
 #
 # MESOSPH (default build/release/app/mesosph) picks the executable. The run directories are
 # only read: render and meso write into a scratch copy.
@@ -48,4 +49,5 @@ for dir in "$@"; do
   [[ -f "$dir/summary.json" ]] && finished+=("$dir")
 done
 "$mesosph" figure 16 --from "${finished[@]}" --out "$root/media/fig16.png"
+"$mesosph" figure 17 --from "${finished[@]}" --out "$root/media/fig17.png"
 ls -l "$root/media"
