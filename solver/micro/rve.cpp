@@ -302,14 +302,18 @@ Eigen::Matrix3d RveModel::confine(RveState& state, const Eigen::Matrix3d& target
 }
 
 double RveModel::void_ratio(const RveState& state) const {
-  return (1.0 + parameters_.e0) * std::exp(state.volumetric_strain) - 1.0;
+  return void_ratio_at(state.volumetric_strain);
+}
+
+double RveModel::void_ratio_at(double volumetric_strain) const {
+  return (1.0 + parameters_.e0) * std::exp(volumetric_strain) - 1.0;
 }
 
 const MesoConstants& RveModel::constants_at(double volumetric_strain,
                                             MesoConstants& scratch) const {
   if (!birth_at_void_ratio_) return constants_;
   scratch = constants_;
-  const double e = (1.0 + parameters_.e0) * std::exp(volumetric_strain) - 1.0;
+  const double e = void_ratio_at(volumetric_strain);
   if (!(e > 0.0 && e < max_void_ratio_)) {
     // Looser than the loosest meso-structure (or a void ratio no packing has): none is born, and
     // the failed ones follow the paper's rule until the RVE is compacted back.

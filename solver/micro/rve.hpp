@@ -230,6 +230,7 @@ class RveModel {
   // renew_at_void_ratio, meso-structures are born at that void ratio, or not at all where it is
   // beyond Eq. 21's maximum; the model's own constants otherwise.
   const MesoConstants& constants_at(double volumetric_strain, MesoConstants& scratch) const;
+  double void_ratio_at(double volumetric_strain) const;  // (1 + e0) exp(eps_v) - 1
 
   MicroParameters parameters_;
   std::shared_ptr<const OrientationSet> orientations_;
