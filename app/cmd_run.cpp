@@ -159,6 +159,7 @@ std::string summary_json(const scenario::CaseConfig& c, const scenario::RunResul
       .add("H_norm", m.H_norm)
       .add("bulk_front_x", m.bulk_front_x)
       .add("L_bulk_norm", m.L_bulk_norm)
+      .add("stress_free_fraction", m.stress_free_fraction)
       .add("time_to_rest_s", r.time_to_rest)
       .add("ended_at_rest", r.ended_at_rest)
       .add("failure_surface_angle_deg", r.failure_surface_angle_deg);
@@ -396,6 +397,9 @@ int run(const scenario::CaseConfig& config, const std::filesystem::path& out, in
         result.time_to_rest >= 0
             ? ("from t = " + std::to_string(result.time_to_rest) + " s").c_str()
             : "not reached");
+    console.line(buf);
+    std::snprintf(buf, sizeof buf, "stress-free: %.3g %% of the mass carries no stress at the end",
+                  100.0 * m.stress_free_fraction);
     console.line(buf);
     if (result.ended_at_rest) {
       std::snprintf(buf, sizeof buf,

@@ -30,6 +30,17 @@ double mean_active_fraction(const sph::Simulation<Dim>& sim) {
   return active / mass;
 }
 
+template <int Dim>
+double stress_free_fraction(const sph::Simulation<Dim>& sim) {
+  const auto& p = sim.scene().particles;
+  double free = 0.0, mass = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.stress[i].isZero(0.0)) free += p.mass[i];
+    mass += p.mass[i];
+  }
+  return mass > 0.0 ? free / mass : 0.0;
+}
+
 // Smallest particle distance / dx (at most 1). Below sph.clumping_limit the first occurrence is
 // kept in `clumping`; with sph.on_clumping = "stop" the run stops there.
 template <int Dim>
@@ -110,6 +121,7 @@ RunResult run_case(const CaseConfig& config, sph::Simulation<Dim>& sim,
     m.step = sim.steps();
     m.dt = sim.last_dt();
     m.active_fraction = mean_active_fraction(sim);
+    m.stress_free_fraction = stress_free_fraction(sim);
     m.closest_pair = closest_pair_check(config, sim, state.clumping);
     state.closest_pair = std::min(state.closest_pair, m.closest_pair);
     for (auto* o : observers) o->on_output(sim, m);

@@ -28,9 +28,10 @@ namespace mesosph::scenario {
 // 4: the loop state holds the bulk front.
 // 5: each RVE holds the waits of its blocks of meso-structures, and the material their counters.
 // 6: each RVE holds its volumetric strain (its void ratio, where meso-structures are born).
-inline constexpr std::uint32_t checkpoint_format_version = 6;
-// An older file's RVEs lack their void ratio: not read.
-inline constexpr std::uint32_t oldest_readable_checkpoint_version = 6;
+// 7: the loop state's last output holds the stress-free share of the mass.
+inline constexpr std::uint32_t checkpoint_format_version = 7;
+// An older file's last output lacks the stress-free share: not read.
+inline constexpr std::uint32_t oldest_readable_checkpoint_version = 7;
 
 struct CheckpointHeader {
   std::uint32_t version = checkpoint_format_version;

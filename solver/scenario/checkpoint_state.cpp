@@ -41,7 +41,7 @@ void write_metrics(BinaryWriter& w, const ColumnMetrics& m) {
     w.f64(v);
   w.u64(m.step);
   for (double v : {m.dt, m.T, m.Z, m.eta, m.block_displacement, m.block_velocity, m.bulk_front_x,
-                   m.L_bulk_norm})
+                   m.L_bulk_norm, m.stress_free_fraction})
     w.f64(v);
 }
 
@@ -52,7 +52,7 @@ ColumnMetrics read_metrics(BinaryReader& r) {
     *v = r.f64();
   m.step = r.u64();
   for (double* v : {&m.dt, &m.T, &m.Z, &m.eta, &m.block_displacement, &m.block_velocity,
-                    &m.bulk_front_x, &m.L_bulk_norm})
+                    &m.bulk_front_x, &m.L_bulk_norm, &m.stress_free_fraction})
     *v = r.f64();
   return m;
 }

@@ -22,6 +22,9 @@ struct ColumnMetrics {
   double L_bulk_norm = 0.0;     // its [L], measured as L_norm is
   double kinetic_energy = 0.0;  // J (per metre of thickness in plane strain)
   double active_fraction = 1.0;
+  // Share of the mass in particles that carry no stress at all (every component zero): RVEs with
+  // no meso-structure in contact, a granular gas.
+  double stress_free_fraction = 0.0;
   double closest_pair = 0.0;  // smallest material-particle distance / dx (clumping: << 1)
   std::uint64_t step = 0;
   double dt = 0.0;

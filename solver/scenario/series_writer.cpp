@@ -14,7 +14,7 @@ SeriesWriter<Dim>::SeriesWriter(std::filesystem::path file, CaseKind kind, doubl
       last_publish_(std::chrono::steady_clock::now()) {
   text_ =
       "t,t_norm,front_x,height,L_norm,H_norm,kinetic_energy,active_fraction,step,dt,closest_pair,"
-      "bulk_front_x,L_bulk_norm";
+      "bulk_front_x,L_bulk_norm,stress_free_fraction";
   if (kind_ == CaseKind::dam_break) text_ += ",T,Z,eta";
   if (kind_ == CaseKind::block) text_ += ",block_displacement,block_velocity";
   text_ += "\n";
@@ -23,10 +23,11 @@ SeriesWriter<Dim>::SeriesWriter(std::filesystem::path file, CaseKind kind, doubl
 template <int Dim>
 void SeriesWriter<Dim>::on_output(const sph::Simulation<Dim>&, const ColumnMetrics& m) {
   char row[512];
-  std::snprintf(row, sizeof row, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%llu,%.6g,%.4g,%.9g,%.9g",
-                m.t, m.t_norm, m.front_x, m.height, m.L_norm, m.H_norm, m.kinetic_energy,
+  std::snprintf(row, sizeof row,
+                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%llu,%.6g,%.4g,%.9g,%.9g,%.6g", m.t,
+                m.t_norm, m.front_x, m.height, m.L_norm, m.H_norm, m.kinetic_energy,
                 m.active_fraction, static_cast<unsigned long long>(m.step), m.dt, m.closest_pair,
-                m.bulk_front_x, m.L_bulk_norm);
+                m.bulk_front_x, m.L_bulk_norm, m.stress_free_fraction);
   text_ += row;
   if (kind_ == CaseKind::dam_break) {
     std::snprintf(row, sizeof row, ",%.9g,%.9g,%.9g", m.T, m.Z, m.eta);

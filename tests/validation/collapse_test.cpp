@@ -75,6 +75,9 @@ TEST(MultiscaleCollapse, MesostructuresBornAtTheVoidRatioKeepTheDepositInContact
       "(deposit front %.3f), [H] %.4f; paper's rule [L] %.3f (%.3f)\n",
       free_renewed, free_paper, last.L_norm, last.L_bulk_norm, last.H_norm,
       paper.rows.back().L_norm, paper.rows.back().L_bulk_norm);
+  // The run's own measure (mass-weighted; the lattice's particles have equal masses) agrees.
+  EXPECT_NEAR(last.stress_free_fraction, free_renewed, 1e-12);
+  EXPECT_NEAR(paper.rows.back().stress_free_fraction, free_paper, 1e-12);
   EXPECT_LT(free_renewed, 0.5 * free_paper);
   EXPECT_GT(last.H_norm, 0.99);
   EXPECT_GT(last.L_bulk_norm, 0.5);  // the column did collapse
