@@ -394,7 +394,7 @@ CaseConfig read(const toml::table& root, const std::string& file) {
     s.stop_on_clumping = t.choice("on_clumping", "warn", {"warn", "stop"}) == "stop";
     s.density_floor = t.number("density_floor", 0.02, 0.0, 0.9);
     // The skin pays in 3D (a slab's search and pair scan are a quarter of its step) and not in
-    // plane strain, where the RVE takes nearly all of it (README, "Neighbour search").
+    // plane strain, where the RVE takes nearly all of it (docs/model.md, "Neighbour search").
     s.neighbour_skin = t.number("neighbour_skin", c.dimension == 3 ? 0.1 : 0.0, 0.0, 1.0);
     const auto rate = t.choice("stress_rate", "green_naghdi", {"green_naghdi", "jaumann"});
     s.stress_rate = rate == "jaumann" ? sph::StressRate::jaumann : sph::StressRate::green_naghdi;

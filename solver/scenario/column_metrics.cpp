@@ -15,7 +15,7 @@ namespace {
 
 // Lube et al. 2005 measure the run-out of the deposit, and the farthest particle may be one thrown
 // ahead of it: a share of the mass measures the deposit alone. (Measured: the bulk's front grows
-// with resolution as much as the farthest particle; README, Collapse results.)
+// with resolution as much as the farthest particle; docs/results.md, Collapses.)
 template <int Dim>
 double bulk_front(const sph::ParticleSet<Dim>& p, double half) {
   std::vector<std::pair<double, double>> x_mass(p.size());

@@ -1,5 +1,5 @@
 #pragma once
-// series.csv: one row per output time, snake_case header (units in the README).
+// series.csv: one row per output time, snake_case header (units in docs/running.md).
 #include <chrono>
 #include <filesystem>
 #include <string>

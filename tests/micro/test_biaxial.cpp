@@ -95,7 +95,7 @@ TEST(Biaxial, PerHexagonLabelCarriesTheLoadOutOfPlane) {
   // With the per-hexagon label a meso-structure whose hexagon A opens as x extends keeps its
   // hexagon B in the (n, w) plane, held along y by the plane-strain constraint: at 1 kPa the RVE
   // carries many times the stress ratio of any frictional material while it dilates along x.
-  // This is why a plane-strain column stands under that label (README, Collapse results).
+  // This is why a plane-strain column stands under that label (docs/results.md, Collapses).
   // Under the paper's rule, where failed meso-structures stay failed.
   ElementTestOptions options = biaxial(1e3, 200, 0.02, 1e-5);
   options.micro.reactivation = Reactivation::paper;

@@ -2,7 +2,7 @@
 // stability_suite): the coarse multi-scale column (cell500 in plane strain, 24 orientations) to
 // [t] = 2 under each stress. A scene either completes with bounded energy and no clumping, or
 // stops with a message naming time, step, particle and cause. The full suite (CFL sweep to 3,
-// a = 9, a rest to [t] = 30, water on a no-slip floor) is the bench; its results are in the README.
+// a = 9, a rest to [t] = 30, water on a no-slip floor) is the bench; its results are in docs/results.md.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -146,7 +146,7 @@ TEST(Stability, ClumpedParticlesStopTheRunWhenAskedAndAreReportedOtherwise) {
 TEST(Stability, TheLongRestIsJudgedByItsStatedBounds) {
   StabilityOutcome r;
   r.completed = true;
-  r.creep_dx = 0.089;  // the measured rest (README)
+  r.creep_dx = 0.089;  // the measured rest (docs/results.md)
   r.final_kinetic = 1.4e-4;
   EXPECT_TRUE(rest_within_bounds(r));
   r.creep_dx = 0.6;  // creeps beyond half a spacing
