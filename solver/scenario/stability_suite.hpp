@@ -36,7 +36,8 @@ struct StabilityOutcome {
 
 // The stated bounds of the long rest (to [t] = 30): a deposit at rest must not creep by more than
 // half a particle spacing over the run's last two thirds, and must end with less than 1e-3 of
-// M g Hi of kinetic energy (measured: 0.089 dx and 1.4e-4, docs/results.md, "Stability stress tests").
+// M g Hi of kinetic energy (measured: 0.089 dx and 1.4e-4, docs/results.md, "Stability stress
+// tests").
 inline constexpr double kRestCreepBoundDx = 0.5;
 inline constexpr double kRestKineticBound = 1e-3;
 // Whether a long-rest outcome keeps both bounds (and completed).

@@ -2,7 +2,8 @@
 // stability_suite): the coarse multi-scale column (cell500 in plane strain, 24 orientations) to
 // [t] = 2 under each stress. A scene either completes with bounded energy and no clumping, or
 // stops with a message naming time, step, particle and cause. The full suite (CFL sweep to 3,
-// a = 9, a rest to [t] = 30, water on a no-slip floor) is the bench; its results are in docs/results.md.
+// a = 9, a rest to [t] = 30, water on a no-slip floor) is the bench; its results are in
+// docs/results.md.
 #include <gtest/gtest.h>
 #include <omp.h>
 
